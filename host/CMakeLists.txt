@@ -1,0 +1,33 @@
+# fcomb_models: the double-precision reference of every lobe model and the host-side coefficient code.
+add_library(fcomb_models STATIC
+  models/domain.cpp
+  models/coeff_source.cpp
+  models/cubic.cpp
+  models/f_kub.cpp
+  models/f_kub2.cpp
+  models/connect.cpp
+  models/f_comb.cpp
+  models/model.cpp
+)
+add_library(fcomb::models ALIAS fcomb_models)
+target_include_directories(fcomb_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fcomb_models PUBLIC fmt::fmt)
+
+# fcomb_analysis: error metrics over c grids and the paper-claims reproduction.
+add_library(fcomb_analysis STATIC
+  analysis/error_metrics.cpp
+  analysis/paper_claims.cpp
+  analysis/sweep.cpp
+  analysis/source_distance.cpp
+  analysis/report_tables.cpp
+)
+target_include_directories(fcomb_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fcomb_analysis PUBLIC fcomb_models nlohmann_json::nlohmann_json)
+
+add_executable(fcomb
+  cli/main.cpp
+  cli/cmd_coeffs.cpp
+  cli/cmd_analyze.cpp
+  cli/output_files.cpp
+)
+target_link_libraries(fcomb PRIVATE fcomb_analysis CLI11::CLI11)

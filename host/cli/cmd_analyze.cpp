@@ -1,0 +1,91 @@
+// `fcomb analyze`: every model's error against exact Blinn-Phong, the paper's claims beside ours, and the data
+// behind the paper's Figs. 1-7 (plotted by tools/plot_figures.py).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "analysis/paper_claims.hpp"
+#include "analysis/report_tables.hpp"
+#include "analysis/source_distance.hpp"
+#include "analysis/sweep.hpp"
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/output_files.hpp"
+#include "models/domain.hpp"
+
+namespace fcomb::cli {
+namespace {
+
+struct AnalyzeOptions {
+  std::string out_dir = "out/analyze";
+  std::string json_path;
+  double n_max = 1000.0;
+  unsigned threads = 0;
+  bool quiet = false;
+};
+
+std::vector<double> integers(double lo, double hi) {
+  std::vector<double> v;
+  for (double n = lo; n <= hi; n += 1.0) v.push_back(n);
+  return v;
+}
+
+int run(const AnalyzeOptions& o) {
+  require_shininess(o.n_max, 256.0, kMaxShininess, "--n-max");
+  const std::filesystem::path out = o.out_dir;
+  auto progress = [&](const std::string& what) {
+    if (!o.quiet) std::fprintf(stderr, "fcomb analyze: %s\n", what.c_str());
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  progress(fmt::format("error sweep over n = 1 .. {:g} for {} models and their coefficient sources", o.n_max,
+                       kAllModels.size()));
+  const auto rows = sweep_models(integers(1.0, o.n_max), o.threads);
+  progress("coefficient sources against the exact solve");
+  std::vector<double> distance_ns = integers(1.0, 256.0);
+  for (double n : {300.0, 500.0, 1000.0, 2000.0, 5000.0, 10000.0}) distance_ns.push_back(n);
+  const auto distances = source_distances(distance_ns);
+  const auto claims = check_paper_claims(rows);
+
+  const std::string markdown =
+      "## The paper's claims (Romanyuk et al. 2023, Figs. 5-7)\n\n" + claims_markdown(claims) +
+      "\n## Every model against exact Blinn-Phong c^n\n\n" + model_summary_markdown(rows, o.n_max) +
+      "\n## Coefficient sources against the exact solve\n\n" + source_distance_markdown(distances);
+  std::fputs(markdown.c_str(), stdout);
+
+  progress("writing " + out.string());
+  write_file_atomically(out / "analyze.md", markdown);
+  write_file_atomically(out / "metrics.csv", metrics_csv(rows));
+  write_file_atomically(out / "sources.csv", source_distance_csv(distances));
+  write_file_atomically(out / "curves.csv", curves_csv({36.0, 70.0, 80.0}));
+  write_file_atomically(out / "connect.csv", connect_csv());
+  write_file_atomically(out / "near_connect.csv", near_connect_csv({36.0, 70.0, 80.0, 150.0}));
+  const nlohmann::json summary = {{"paper_claims", claims_json(claims)},
+                                  {"models", model_summary_json(rows, o.n_max)},
+                                  {"n_max", o.n_max},
+                                  {"files", {"analyze.md", "metrics.csv", "sources.csv", "curves.csv", "connect.csv",
+                                             "near_connect.csv"}}};
+  write_file_atomically(out / "analyze.json", summary.dump(2) + "\n");
+  if (!o.json_path.empty()) write_file_atomically(o.json_path, summary.dump(2) + "\n");
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  progress(fmt::format("done in {:.1f} s", secs));
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_analyze_command(CLI::App& app) {
+  auto o = std::make_shared<AnalyzeOptions>();
+  CLI::App* sub = app.add_subcommand("analyze", "reproduce the paper's error figures; write tables and CSV");
+  sub->add_option("--out", o->out_dir, "output folder (default out/analyze)");
+  sub->add_option("--json", o->json_path, "also write the summary JSON to this path");
+  sub->add_option("--n-max", o->n_max, "largest n of the wide sweep, in [256, 10000] (default 1000)");
+  sub->add_option("--threads", o->threads, "worker threads (default: all cores)");
+  sub->add_flag("--quiet", o->quiet, "no progress on stderr");
+  return [o] { return run(*o); };
+}
+
+}  // namespace fcomb::cli

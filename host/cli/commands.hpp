@@ -1,0 +1,15 @@
+// The fcomb subcommands: each registers its options on the CLI11 app and returns the function that runs it.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace fcomb::cli {
+
+using Command = std::function<int()>;
+
+Command add_coeffs_command(CLI::App& app);
+Command add_analyze_command(CLI::App& app);
+
+}  // namespace fcomb::cli

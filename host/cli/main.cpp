@@ -1,0 +1,52 @@
+// fcomb: cheap specular lobes, their coefficients, and the paper's claims checked.
+#include <cstdio>
+#include <exception>
+#include <map>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/output_files.hpp"
+#include "models/domain.hpp"
+
+int main(int argc, char** argv) {
+  using namespace fcomb::cli;
+  CLI::App app{"fcomb: polynomial Blinn-Phong lobes (Romanyuk et al. 2023) on the host and in GLSL"};
+  app.require_subcommand(1);
+  std::map<CLI::App*, Command> commands;
+  auto add = [&](Command (*make)(CLI::App&)) {
+    const size_t before = app.get_subcommands({}).size();
+    Command run = make(app);
+    commands[app.get_subcommands({}).at(before)] = std::move(run);
+  };
+  add(add_coeffs_command);
+  add(add_analyze_command);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "fcomb: error: %s (see fcomb --help)\n", e.what());
+    return kExitBadInput;
+  }
+  try {
+    for (auto& [sub, run] : commands) {
+      if (sub->parsed()) return run();
+    }
+  } catch (const fcomb::DomainError& e) {
+    std::fprintf(stderr, "fcomb: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "fcomb: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fcomb: internal error: %s\n", e.what());
+    return kExitCheckFailed;
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,29 @@
+// Where a cubic's coefficients and F_COMB's junction come from: an exact solve or the paper's printed formulas.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace fcomb {
+
+enum class CoeffSource {
+  exact,              // the interpolation system solved in double
+  paper_closed_form,  // the printed A, B, C / A2, B2, C2 formulas (sec. 2 and 3), evaluated literally
+  paper_fit,          // the printed power-of-two polynomials in n, valid for n in [5, 256] (F_KUB2 only)
+};
+
+enum class ConnectSource {
+  exact,             // root of F_KV = F_KUB2 for the coefficients in use
+  paper_precise,     // the printed closed-form acos(...) formulas, n in [5, 256]
+  paper_simplified,  // the printed power-of-two polynomial in n, n in [5, 256]
+};
+
+std::string_view to_string(CoeffSource s);
+std::string_view to_string(ConnectSource s);
+std::optional<CoeffSource> parse_coeff_source(std::string_view s);
+std::optional<ConnectSource> parse_connect_source(std::string_view s);
+
+// The connect source that belongs with a coefficient source when the caller names none.
+ConnectSource default_connect_source(CoeffSource s);
+
+}  // namespace fcomb
