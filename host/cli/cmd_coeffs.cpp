@@ -18,7 +18,7 @@ namespace {
 
 struct CoeffsOptions {
   double n = 0.0;
-  std::vector<std::string> models{"f_kub", "f_kub2", "f_comb"};
+  std::vector<std::string> models;  // empty: every model with coefficients from this source
   std::string source = "exact";
   std::string connect_source;
   std::string json_path;
@@ -55,6 +55,11 @@ int run(const CoeffsOptions& o) {
     }
   }
   std::vector<Model> models;
+  if (o.models.empty()) {
+    for (Model m : kAllModels) {
+      if (has_coefficients(m) && supports_source(m, *source)) models.push_back(m);
+    }
+  }
   for (const auto& name : o.models) {
     const auto m = parse_model(name);
     if (!m) throw DomainError("unknown model '" + name + "'");
@@ -95,7 +100,7 @@ Command add_coeffs_command(CLI::App& app) {
   auto o = std::make_shared<CoeffsOptions>();
   CLI::App* sub = app.add_subcommand("coeffs", "print the host-computed coefficients of one material");
   sub->add_option("--n", o->n, "shininess n")->required();
-  sub->add_option("--model", o->models, "f_kub, f_kub2, f_comb (repeatable; default all three)");
+  sub->add_option("--model", o->models, "f_kub, f_kub2, f_comb (repeatable; default: all that --source has)");
   sub->add_option("--source", o->source, "exact | paper_closed_form | paper_fit (default exact)");
   sub->add_option("--connect-source", o->connect_source,
                   "F_COMB junction: exact | paper_precise | paper_simplified (default: matches --source)");

@@ -34,6 +34,21 @@ double first_minimum_u(const std::array<double, 4>& b, double n) {
   return best;
 }
 
+// The tail: the first minimum, or the first zero before it (2 < n < 3: the dip goes below 0), so that the cut
+// never jumps up from a negative value. p is decreasing on (0, u_min), so bisection finds the zero.
+double tail_u(const std::array<double, 4>& b, double n) {
+  auto p = [&](double u) { return b[0] + u * (b[1] + u * (b[2] + u * b[3])); };
+  const double u_min = first_minimum_u(b, n);
+  if (p(u_min) >= 0.0) return u_min;
+  double lo = 0.0, hi = u_min;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    (p(mid) > 0.0 ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 void fill_paper_from_u(CubicCoefficients& k) {
   const double n = k.n;
   const double b1 = k.b[1] * n, b2 = k.b[2] * n * n, b3 = k.b[3] * n * n * n;
@@ -57,7 +72,7 @@ CubicCoefficients CubicCoefficients::from_paper_form(double n, double A, double 
   k.C = C;
   // p(1 - t) = (A + B + C) - (3A + 2B + C) t + (3A + B) t^2 - A t^3, then t = u / n.
   k.b = {A + B + C, -(3.0 * A + 2.0 * B + C) / n, (3.0 * A + B) / (n * n), -A / (n * n * n)};
-  k.u_tail = first_minimum_u(k.b, n);
+  k.u_tail = tail_u(k.b, n);
   return k;
 }
 
@@ -85,7 +100,7 @@ CubicCoefficients CubicCoefficients::through_nodes(double n, const std::array<do
   k.n = n;
   k.b = m;
   fill_paper_from_u(k);
-  k.u_tail = first_minimum_u(k.b, n);
+  k.u_tail = tail_u(k.b, n);
   return k;
 }
 

@@ -13,10 +13,11 @@ namespace fcomb {
 // where the lobe is large, so this form keeps float32 near its rounding error. The host converts in double.
 //
 // Tail rule (the paper does not say how it limits the cubics): the cubic is used for u <= u_tail and is 0
-// beyond, where u_tail is the first critical point of p(u) after the peak (its first local minimum), or n (c = 0)
-// when p has none in (0, n). Justification: c^n is monotone in c, so past its first minimum the cubic no longer
+// beyond, where u_tail is the first critical point of p(u) after the peak (its first local minimum), or its first
+// zero if that comes earlier (only for 2 < n < 3), or n (c = 0) when p has neither in (0, n). Justification: c^n is monotone in c, so past its first minimum the cubic no longer
 // resembles the lobe (it rises again by orders of magnitude: F_KUB exceeds 1000 near c = 0.5 at n = 256); among
-// cut points on the monotone branch the minimum gives the smallest jump to 0, namely p(u_tail) < G. Results are
+// cut points on the monotone branch the minimum gives the smallest jump to 0, namely p(u_tail) < G (measured:
+// F_KUB <= 0.047, F_KUB2 <= 0.029 over n in [1, 10000]; README). Results are
 // clamped to [0, 1] (F_KUB2 reaches A2 + B2 + C2 ~ 0.84 at c = 1 and may overshoot 1 only at n ~ 1).
 struct CubicCoefficients {
   double n = 0.0;

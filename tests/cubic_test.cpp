@@ -1,0 +1,106 @@
+// The cubics: interpolation nodes, the two forms, the tail rule.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "models/f_kub.hpp"
+#include "models/f_kub2.hpp"
+#include "models/lobe_variable.hpp"
+
+namespace fcomb {
+namespace {
+
+std::vector<double> shininess_samples() {
+  std::vector<double> ns;
+  for (double n = 1.0; n <= 10000.0; n *= 1.07) ns.push_back(n);
+  for (double n : {5.0, 31.999, 32.0, 36.0, 70.0, 80.0, 99.999, 100.0, 256.0, 257.0, 1000.0, 10000.0}) ns.push_back(n);
+  return ns;
+}
+
+// The (0, 0) node: exact in the paper's form, which has no constant term; in the u form (u = n there) within
+// the rounding of its terms, 8 eps sum |b_k| n^k.
+void expect_zero_at_grazing(const CubicCoefficients& k) {
+  EXPECT_EQ(cubic_paper_form(k, 0.0), 0.0);
+  double terms = 0.0, un = 1.0;
+  for (double b : k.b) {
+    terms += std::abs(b) * un;
+    un *= k.n;
+  }
+  EXPECT_NEAR(cubic_u_form(k, k.n), 0.0, 8.0 * 2.2e-16 * terms) << k.n;
+}
+
+TEST(Cubic, FkubPassesThroughItsNodes) {
+  for (double n : shininess_samples()) {
+    const auto k = f_kub_coefficients(n, CoeffSource::exact);
+    EXPECT_NEAR(cubic_u_form(k, 0.0), 1.0, 1e-12) << n;
+    EXPECT_NEAR(cubic_u_form(k, u_at_level(kFkubQ, n)), kFkubQ, 1e-12) << n;
+    EXPECT_NEAR(cubic_u_form(k, u_at_level(kFkubG, n)), kFkubG, 1e-12) << n;
+    expect_zero_at_grazing(k);
+  }
+}
+
+TEST(Cubic, Fkub2PassesThroughItsNodes) {
+  for (double n : shininess_samples()) {
+    const auto k = f_kub2_coefficients(n, CoeffSource::exact);
+    const double u_e = -n * std::expm1(-kFkub2JunctionExponent / n);
+    EXPECT_NEAR(cubic_u_form(k, u_e), kFkub2JunctionLevel, 1e-12) << n;
+    EXPECT_NEAR(cubic_u_form(k, u_at_level(kFkub2Q, n)), kFkub2Q, 1e-12) << n;
+    EXPECT_NEAR(cubic_u_form(k, u_at_level(kFkub2G, n)), kFkub2G, 1e-12) << n;
+    expect_zero_at_grazing(k);
+  }
+}
+
+// The paper's c-form, evaluated in double, agrees with the u-form within its own rounding: about
+// 4 eps (|A| + |B| + |C|), which is 1e-8 at n = 10000 (coefficients ~2e7).
+TEST(Cubic, PaperFormEqualsStableForm) {
+  for (double n : shininess_samples()) {
+    for (const auto& k : {f_kub_coefficients(n, CoeffSource::exact), f_kub2_coefficients(n, CoeffSource::exact)}) {
+      const double bound = 8.0 * 2.2e-16 * (std::abs(k.A) + std::abs(k.B) + std::abs(k.C)) + 1e-15;
+      for (int i = 0; i <= 1000; ++i) {
+        const double c = 1.0 - (std::min(n, 20.0) * i / 1000.0) / n;
+        ASSERT_NEAR(cubic_paper_form(k, c), cubic_u_form(k, lobe_u(c, n)), bound) << "n=" << n << " c=" << c;
+      }
+    }
+  }
+}
+
+// The tail point is a local minimum of the cubic and the cut there is small: p(u_tail) < G.
+TEST(Cubic, TailIsTheFirstMinimumAndTheJumpIsBelowG) {
+  for (double n : shininess_samples()) {
+    for (auto [k, g] : {std::pair{f_kub_coefficients(n, CoeffSource::exact), kFkubG},
+                        std::pair{f_kub2_coefficients(n, CoeffSource::exact), kFkub2G}}) {
+      if (k.u_tail >= n) continue;  // monotone on all of [0, 1]: nothing cut
+      const double h = 1e-4 * k.u_tail;
+      const double at = cubic_u_form(k, k.u_tail);
+      EXPECT_LE(at, cubic_u_form(k, k.u_tail - h)) << n;
+      if (at > 1e-12) {
+        EXPECT_LE(at, cubic_u_form(k, k.u_tail + h)) << n;  // a minimum ...
+      } else {
+        EXPECT_LT(cubic_u_form(k, k.u_tail + h), 0.0) << n;  // ... or the zero before it
+      }
+      EXPECT_GE(at, -1e-12) << n;
+      EXPECT_LT(at, g) << n;
+      // Monotone decreasing from the peak to the tail, except F_KUB2 below n = 1.5, which has a bump of a few
+      // 1e-3 (interpolating 0.6 at u_E with the peak left free); the tail rule then still cuts at its minimum.
+      if (n < 1.5) continue;
+      double prev = cubic_u_form(k, 0.0);
+      for (int i = 1; i <= 200; ++i) {
+        const double v = cubic_u_form(k, k.u_tail * i / 200.0);
+        ASSERT_LE(v, prev + 1e-15) << n;
+        prev = v;
+      }
+      EXPECT_EQ(cubic_lobe(k, 1.0 - (k.u_tail * (1 + 1e-9)) / n), 0.0) << n;
+    }
+  }
+}
+
+// Without the tail rule F_KUB exceeds 1000 near c = 0.5 at n = 256 (the example); with it the lobe is 0.
+TEST(Cubic, TailRuleRemovesTheBlowUp) {
+  const auto k = f_kub_coefficients(256.0, CoeffSource::exact);
+  EXPECT_GT(cubic_paper_form(k, 0.5), 1000.0);
+  EXPECT_EQ(f_kub(0.5, k), 0.0);
+}
+
+}  // namespace
+}  // namespace fcomb
