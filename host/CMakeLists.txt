@@ -31,3 +31,5 @@ add_executable(fcomb
   cli/output_files.cpp
 )
 target_link_libraries(fcomb PRIVATE fcomb_analysis CLI11::CLI11)
+# The one executable lives at build/fcomb so the README's commands stay short.
+set_target_properties(fcomb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -78,9 +78,9 @@ std::vector<ClaimCheck> check_paper_claims(const std::vector<SweepRow>& rows) {
     return [&, m](CoeffSource s) { return max_over_n(rows, m, s, lo, hi, &ErrorMetrics::max_abs); };
   };
   const std::string abs_def = "max over integer n in [5, 256] of max over c in [0, 1] of |F - c^n|";
-  out.push_back(make("Fig. 7", "max |F_KUB - F_B|", 0.10, abs_def, max_abs(Model::f_kub), false));
-  out.push_back(make("Fig. 7", "max |F_KV - F_B|", 0.28, abs_def, max_abs(Model::f_kv), false));
-  out.push_back(make("Fig. 7", "max |F_COMB - F_B|", 0.06, abs_def, max_abs(Model::f_comb), true));
+  out.push_back(make("Fig. 7", "max abs error of F_KUB", 0.10, abs_def, max_abs(Model::f_kub), false));
+  out.push_back(make("Fig. 7", "max abs error of F_KV", 0.28, abs_def, max_abs(Model::f_kv), false));
+  out.push_back(make("Fig. 7", "max abs error of F_COMB", 0.06, abs_def, max_abs(Model::f_comb), true));
 
   const std::string rel_def =
       "median over integer n in [5, 256] of the max relative error |F - c^n| / c^n in the epicenter "

@@ -10,7 +10,7 @@ namespace fcomb {
 
 struct ClaimCheck {
   std::string figure;      // "Fig. 7"
-  std::string claim;       // "max |F_KUB - F_B| over n in [5, 256]"
+  std::string claim;       // "max abs error of F_KUB"
   double paper = 0.0;      // the printed value (fractions, not percent)
   double measured = 0.0;   // ours, exact coefficients
   double measured_closed_form = 0.0;

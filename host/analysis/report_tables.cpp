@@ -68,6 +68,13 @@ std::vector<Summary> summarise(const std::vector<SweepRow>& rows, double n_max) 
   return out;
 }
 
+std::string verdict(const ClaimCheck& c) {
+  auto within = [&](double v) { return std::abs(v - c.paper) <= kClaimTolerance * c.paper; };
+  if (c.reproduced) return "reproduced (within 10 %)";
+  if (within(c.measured_fit)) return "not with exact coefficients; reproduced with the paper's fits";
+  return "not reproduced";
+}
+
 }  // namespace
 
 std::string claims_markdown(const std::vector<ClaimCheck>& claims) {
@@ -79,7 +86,7 @@ std::string claims_markdown(const std::vector<ClaimCheck>& claims) {
     auto f = [&](double v) { return percent ? pct(v) : num(v, "{:.4f}"); };
     s += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", c.figure, c.claim, f(c.paper), f(c.measured),
                      f(c.measured_closed_form), f(c.measured_fit),
-                     c.reproduced ? "reproduced (within 10 %)" : "not reproduced");
+                     verdict(c));
   }
   s += "\nDefinitions:\n";
   for (const ClaimCheck& c : claims) s += fmt::format("- {} {}: {}\n", c.figure, c.claim, c.definition);
