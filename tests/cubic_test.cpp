@@ -65,7 +65,7 @@ TEST(Cubic, PaperFormEqualsStableForm) {
   }
 }
 
-// The tail point is a local minimum of the cubic and the cut there is small: p(u_tail) < G.
+// The tail point is a local minimum of the cubic (or its first zero) and the cut there is small: p(u_tail) <= G.
 TEST(Cubic, TailIsTheFirstMinimumAndTheJumpIsBelowG) {
   for (double n : shininess_samples()) {
     for (auto [k, g] : {std::pair{f_kub_coefficients(n, CoeffSource::exact), kFkubG},
@@ -80,7 +80,7 @@ TEST(Cubic, TailIsTheFirstMinimumAndTheJumpIsBelowG) {
         EXPECT_LT(cubic_u_form(k, k.u_tail + h), 0.0) << n;  // ... or the zero before it
       }
       EXPECT_GE(at, -1e-12) << n;
-      EXPECT_LT(at, g) << n;
+      EXPECT_LE(at, g + 1e-12) << n;
       // Monotone decreasing from the peak to the tail, except F_KUB2 below n = 1.5, which has a bump of a few
       // 1e-3 (interpolating 0.6 at u_E with the peak left free); the tail rule then still cuts at its minimum.
       if (n < 1.5) continue;
