@@ -33,3 +33,8 @@ add_executable(fcomb
 target_link_libraries(fcomb PRIVATE fcomb_analysis CLI11::CLI11)
 # The one executable lives at build/fcomb so the README's commands stay short.
 set_target_properties(fcomb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+if(FCOMB_WITH_VULKAN)
+  # The one thin Vulkan layer shared by the conformance harness, the renderer and the benchmark.
+  add_subdirectory(vk)
+endif()

@@ -11,3 +11,7 @@ gtest_discover_tests(fcomb_host_tests DISCOVERY_TIMEOUT 60)
 
 # The command line: exit codes, one-line errors, well-formed JSON, no half-written files.
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:fcomb>)
+
+if(FCOMB_WITH_VULKAN)
+  add_subdirectory(vk)
+endif()

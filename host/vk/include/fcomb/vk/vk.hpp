@@ -1,0 +1,14 @@
+// Umbrella header for the fcomb Vulkan layer (instance, device, buffers, pipelines, commands, queries).
+// Include the individual headers in library code; this one is for tools and tests.
+#pragma once
+
+#include "fcomb/vk/buffer.hpp"
+#include "fcomb/vk/commands.hpp"
+#include "fcomb/vk/device.hpp"
+#include "fcomb/vk/error.hpp"
+#include "fcomb/vk/handle.hpp"
+#include "fcomb/vk/instance.hpp"
+#include "fcomb/vk/physical_device.hpp"
+#include "fcomb/vk/pipeline.hpp"
+#include "fcomb/vk/queries.hpp"
+#include "fcomb/vk/shader.hpp"
