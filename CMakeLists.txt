@@ -10,7 +10,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(FCOMB_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(FCOMB_WITH_VULKAN "Build the Vulkan layer, shaders and GPU commands" ON)
 
 find_package(fmt CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
@@ -18,8 +17,10 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
-# Double-precision references, coefficient sources and the paper analysis: no GPU needed.
+# Double-precision references, coefficient sources, the paper analysis, the Vulkan layer and the commands.
 add_subdirectory(host)
+# The GLSL pack and fcomb's kernels (compiled to SPIR-V and embedded in the executable).
+add_subdirectory(shaders)
 
 if(FCOMB_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,15 @@
 include(GoogleTest)
 
+# Pin the loader to lavapipe so results do not depend on whatever GPU the host has.
+set(FCOMB_VK_LAVAPIPE_ICD /usr/share/vulkan/icd.d/lvp_icd.x86_64.json CACHE FILEPATH
+    "lavapipe ICD manifest the Vulkan tests run on")
+set(FCOMB_VK_TEST_ENV
+  VK_DRIVER_FILES=${FCOMB_VK_LAVAPIPE_ICD}
+  VK_ICD_FILENAMES=${FCOMB_VK_LAVAPIPE_ICD}
+  MESA_SHADER_CACHE_DISABLE=true
+  NODEVICE_SELECT=1
+)
+
 add_executable(fcomb_host_tests
   cubic_test.cpp
   models_test.cpp
@@ -12,6 +22,9 @@ gtest_discover_tests(fcomb_host_tests DISCOVERY_TIMEOUT 60)
 # The command line: exit codes, one-line errors, well-formed JSON, no half-written files.
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:fcomb>)
 
-if(FCOMB_WITH_VULKAN)
-  add_subdirectory(vk)
-endif()
+add_subdirectory(vk)
+add_subdirectory(conform)
+
+# `fcomb conform` end to end on lavapipe with validation: the command users run on their own driver.
+add_test(NAME conform_cli COMMAND fcomb conform --validation --json ${CMAKE_CURRENT_BINARY_DIR}/conform.json)
+set_tests_properties(conform_cli PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600)

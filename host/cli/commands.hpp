@@ -11,5 +11,7 @@ using Command = std::function<int()>;
 
 Command add_coeffs_command(CLI::App& app);
 Command add_analyze_command(CLI::App& app);
+Command add_conform_command(CLI::App& app);
+Command add_devices_command(CLI::App& app);
 
 }  // namespace fcomb::cli

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/output_files.hpp"
+#include "cli/vulkan_session.hpp"
 #include "models/domain.hpp"
 
 int main(int argc, char** argv) {
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
   };
   add(add_coeffs_command);
   add(add_analyze_command);
+  add(add_conform_command);
+  add(add_devices_command);
 
   try {
     app.parse(argc, argv);
@@ -39,6 +42,9 @@ int main(int argc, char** argv) {
       if (sub->parsed()) return run();
     }
   } catch (const fcomb::DomainError& e) {
+    std::fprintf(stderr, "fcomb: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const DeviceSetupError& e) {
     std::fprintf(stderr, "fcomb: error: %s\n", e.what());
     return kExitBadInput;
   } catch (const OutputError& e) {

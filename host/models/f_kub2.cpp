@@ -26,25 +26,28 @@ CubicCoefficients closed_form(double n) {
   return CubicCoefficients::from_paper_form(n, A2, B2, C2);
 }
 
-// The printed "simplified" power-of-two polynomials in n ("obtained with MS Excel", paper sec. 3), verbatim.
-// B2 is piecewise at n = 32. They are fits, not identities: tests/paper_formulas_test.cpp bounds their distance.
 CubicCoefficients power_of_two_fit(double n) {
-  auto p = [](int k) { return std::ldexp(1.0, -k); };
-  const double n2 = n * n, n3 = n2 * n;
-  const double A2 = (p(4) + p(6) + p(10) + p(11) + p(16)) * n2 + (p(3) + p(4) + p(7) + p(8)) * n + (p(7) + p(8) - p(11));
-  double B2;
-  if (n < 32.0) {
-    B2 = -(p(16) - p(20)) * n3 - (p(3) + p(5) + p(9) + p(14)) * n2 + (p(3) - p(5) - p(9)) * n +
-         (p(1) + 3 * p(3) - p(5) - p(9));
-  } else {
-    B2 = -(p(3) + p(5) + p(9) + p(10) + p(16)) * n2 + (p(3) - p(7) - p(8) - p(10) - p(11)) * n +
-         (p(1) + p(3) + p(5) - p(9));
-  }
-  const double C2 = (p(4) + p(6) + p(10) + p(11)) * n2 - (p(2) + p(4) - p(10) - p(11)) * n + (p(3) + p(4) - p(7) - p(9));
-  return CubicCoefficients::from_paper_form(n, A2, B2, C2);
+  const auto f = f_kub2_fit_polynomials(n);
+  auto eval = [n](const std::array<double, 4>& k) { return ((k[3] * n + k[2]) * n + k[1]) * n + k[0]; };
+  return CubicCoefficients::from_paper_form(n, eval(f.A2), eval(f.B2), eval(f.C2));
 }
 
 }  // namespace
+
+// The printed "simplified" power-of-two polynomials in n ("obtained with MS Excel", paper sec. 3), verbatim.
+// B2 is piecewise at n = 32. They are fits, not identities: tests/sources_test.cpp bounds their distance.
+Fkub2FitPolynomials f_kub2_fit_polynomials(double n) {
+  auto p = [](int k) { return std::ldexp(1.0, -k); };
+  Fkub2FitPolynomials f;
+  f.A2 = {p(7) + p(8) - p(11), p(3) + p(4) + p(7) + p(8), p(4) + p(6) + p(10) + p(11) + p(16), 0.0};
+  if (n < 32.0) {
+    f.B2 = {p(1) + 3 * p(3) - p(5) - p(9), p(3) - p(5) - p(9), -(p(3) + p(5) + p(9) + p(14)), -(p(16) - p(20))};
+  } else {
+    f.B2 = {p(1) + p(3) + p(5) - p(9), p(3) - p(7) - p(8) - p(10) - p(11), -(p(3) + p(5) + p(9) + p(10) + p(16)), 0.0};
+  }
+  f.C2 = {p(3) + p(4) - p(7) - p(9), -(p(2) + p(4) - p(10) - p(11)), p(4) + p(6) + p(10) + p(11), 0.0};
+  return f;
+}
 
 CubicCoefficients f_kub2_coefficients(double n, CoeffSource source) {
   switch (source) {

@@ -1,0 +1,28 @@
+// The Vulkan instance and device a GPU subcommand runs on, chosen by --device and with validation on request.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "fcomb/vk/device.hpp"
+#include "fcomb/vk/instance.hpp"
+
+namespace fcomb::cli {
+
+// Device errors at set-up (no device, no match, missing feature) are bad input for the CLI: exit 2.
+class DeviceSetupError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct VulkanSession {
+  std::unique_ptr<vk::Instance> instance;
+  std::unique_ptr<vk::Device> device;
+  // Validation messages counted so far (0 when validation is off).
+  std::size_t validation_messages() const { return instance->message_count(); }
+};
+
+// float16 is enabled when the device supports it (the f16 variants are skipped, and said so, otherwise).
+VulkanSession open_session(const std::string& selector, bool validation);
+
+}  // namespace fcomb::cli

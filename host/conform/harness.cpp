@@ -1,0 +1,222 @@
+#include "conform/harness.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "analysis/error_metrics.hpp"
+#include "conform/tolerance.hpp"
+#include "fcomb/vk/buffer.hpp"
+#include "fcomb/vk/commands.hpp"
+#include "fcomb/vk/pipeline.hpp"
+#include "fcomb/vk/shader.hpp"
+#include "gpu/embedded_spirv.hpp"
+#include "gpu/lobe_params.hpp"
+#include "models/blinn_phong.hpp"
+#include "models/lobe_variable.hpp"
+
+namespace fcomb::conform {
+namespace {
+
+constexpr uint32_t kSentinel = 0x7fc00001;  // a quiet NaN: a correct kernel never writes NaN
+constexpr uint32_t kLocalSize = 64;
+
+struct Bands {
+  static constexpr double edges[] = {1, 5, 32, 100, 256, 1000, 10000};
+  static std::size_t index(double n) {
+    for (std::size_t i = 1; i < std::size(edges) - 1; ++i) {
+      if (n < edges[i]) return i - 1;
+    }
+    return std::size(edges) - 2;
+  }
+  static std::string name(std::size_t i) {
+    const bool last = i + 2 == std::size(edges);
+    return fmt::format("[{:g}, {:g}{}", edges[i], edges[i + 1], last ? "]" : ")");
+  }
+};
+
+// The kernel's inputs for a variant: cosines for fp32, t = 1 - c for fp16 (with float16's hard cases added).
+std::vector<float> inputs_for(const Variant& v, const Grid& g) {
+  if (v.precision == Precision::fp32) return g.cosines;
+  std::vector<float> t;
+  for (float c : g.cosines) t.push_back(static_cast<float>(1.0 - static_cast<double>(c)));
+  for (float extra : {0x1p-24f, 0x1p-14f, std::numeric_limits<float>::denorm_min()}) t.push_back(extra);
+  return t;
+}
+
+std::vector<float> run_kernel(const vk::Device& device, std::span<const uint32_t> spirv, int model,
+                              const std::vector<float>& inputs, const std::vector<gpu::LobeParams>& lobes,
+                              bool& inputs_intact) {
+  const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  vk::Buffer in = vk::Buffer::device_local(device, inputs.size() * sizeof(float), usage);
+  vk::Buffer lob = vk::Buffer::device_local(device, lobes.size() * sizeof(gpu::LobeParams), usage);
+  const std::size_t count = inputs.size() * lobes.size();
+  vk::Buffer out = vk::Buffer::device_local(device, count * sizeof(float), usage);
+  in.upload(device, inputs);
+  lob.upload(device, lobes);
+  out.fill_words(device, kSentinel);
+
+  const vk::ShaderModule shader(device, std::vector<uint32_t>(spirv.begin(), spirv.end()));
+  vk::ComputePipelineDesc desc;
+  desc.storage_buffers = 3;
+  desc.push_constant_size = 2 * sizeof(uint32_t);
+  desc.spec.add(0, static_cast<int32_t>(model)).add(1, kLocalSize);
+  vk::ComputePipeline pipeline(device, shader, desc);
+  VkDescriptorSet set = pipeline.allocate_set({in, lob, out});
+  const uint32_t grid[2] = {static_cast<uint32_t>(inputs.size()), static_cast<uint32_t>(lobes.size())};
+  device.submit_and_wait([&](VkCommandBuffer cb) {
+    vk::barrier::host_to_compute(cb);
+    pipeline.bind(cb, set);
+    pipeline.push_constants(cb, grid, sizeof(grid));
+    vk::ComputePipeline::dispatch_1d(cb, static_cast<uint32_t>(count), kLocalSize);
+    vk::barrier::compute_to_host(cb);
+  });
+  // The harness must never pass on inputs other than the ones it meant.
+  if (in.download<float>(device).size() != inputs.size() ||
+      !std::ranges::equal(in.download<uint32_t>(device), inputs, {}, {}, [](float f) { return std::bit_cast<uint32_t>(f); })) {
+    inputs_intact = false;
+  }
+  return out.download<float>(device);
+}
+
+void keep_worst(std::vector<Offender>& worst, const Offender& o, std::size_t limit) {
+  auto excess = [](const Offender& x) { return std::abs(x.gpu - x.expected) / x.tolerance; };
+  if (limit == 0) return;
+  if (worst.size() < limit) {
+    worst.push_back(o);
+  } else if (excess(o) > excess(worst.back())) {
+    worst.back() = o;
+  } else {
+    return;
+  }
+  std::sort(worst.begin(), worst.end(), [&](const Offender& a, const Offender& b) { return excess(a) > excess(b); });
+}
+
+VariantResult check_variant(const vk::Device& device, const Variant& v, const Grid& g, const ConformOptions& o,
+                            bool& inputs_intact) {
+  VariantResult r;
+  r.variant = v;
+  std::vector<ModelInstance> refs;
+  std::vector<float> ns;
+  std::vector<gpu::LobeParams> lobes;
+  for (float n : g.shininess) {
+    auto ref = reference_instance(v, n, o.source);
+    if (!ref) {
+      ++r.skipped_n;
+      continue;
+    }
+    gpu::LobeParams p = gpu::lobe_params(*ref);
+    p.shape[0] = n;  // the fits variant clamps n itself
+    p.cubic[1] = static_cast<float>(p.cubic[1] * (1.0 + o.perturb_b1));
+    r.source = std::string(to_string(ref->source()));
+    refs.push_back(std::move(*ref));
+    ns.push_back(n);
+    lobes.push_back(p);
+  }
+  if (refs.empty()) return r;
+  const std::vector<float> inputs = inputs_for(v, g);
+  const auto spirv = !o.spirv_override.empty() ? std::span<const uint32_t>(o.spirv_override)
+                     : v.precision == Precision::fp32 ? gpu::embedded_spirv("evaluate.comp.spv")
+                                                      : gpu::embedded_spirv("evaluate_f16.comp.spv");
+  const std::vector<float> results =
+      run_kernel(device, spirv, o.glsl_model_override.value_or(v.glsl_model), inputs, lobes, inputs_intact);
+
+  const bool pow_model = v.reference == Model::blinn_phong || v.reference == Model::phong;
+  r.absolute_target_met = true;
+  std::vector<BandError> bands(std::size(Bands::edges) - 1);
+  std::vector<double> sq(bands.size(), 0.0);
+  std::vector<std::size_t> sq_count(bands.size(), 0);
+  for (std::size_t li = 0; li < refs.size(); ++li) {
+    const ModelInstance& ref = refs[li];
+    const double epi_u = epicenter_u(ns[li]);
+    const std::size_t band = Bands::index(ns[li]);
+    for (std::size_t xi = 0; xi < inputs.size(); ++xi) {
+      const float gpu = results[li * inputs.size() + xi];
+      ++r.checked;
+      if (std::bit_cast<uint32_t>(gpu) == kSentinel) {
+        ++r.unwritten;
+        continue;
+      }
+      if (!std::isfinite(gpu)) {
+        ++r.non_finite;
+        continue;
+      }
+      if (gpu < 0.0f || gpu > 1.0f) ++r.out_of_range;
+      const auto expected = expected_values(v, ref, inputs[xi]);
+      double best_ratio = 1e300;
+      const Expected* best = nullptr;
+      for (const Expected& e : expected) {
+        const double ratio = std::abs(gpu - e.value) / e.tolerance;
+        if (ratio < best_ratio) {
+          best_ratio = ratio;
+          best = &e;
+        }
+      }
+      r.max_tolerance_ratio = std::max(r.max_tolerance_ratio, best_ratio);
+      if (best_ratio > 1.0) {
+        ++r.failures;
+        keep_worst(r.worst, {inputs[xi], ns[li], gpu, best->value, best->tolerance}, o.worst);
+      }
+      if (expected.size() == 1) r.max_abs_vs_reference = std::max(r.max_abs_vs_reference, std::abs(gpu - expected[0].value));
+      // The approximation error, measured on what the GPU returned, against c^n at the n asked for (the fits
+      // variant clamps n to [5, 256] internally; that is part of its error here).
+      const double n_asked = ns[li];
+      const double c = reference_cosine(v, inputs[xi]), exact = blinn_phong(c, n_asked), u = lobe_u(c, n_asked);
+      const double err = std::abs(gpu - exact);
+      BandError& b = bands[band];
+      b.max_abs = std::max(b.max_abs, err);
+      if (u <= epi_u && exact > 0.0) b.max_rel_epicenter = std::max(b.max_rel_epicenter, err / exact);
+      if (u <= std::min(n_asked, 10.0)) {
+        sq[band] += err * err;
+        ++sq_count[band];
+      }
+    }
+  }
+  if (v.precision == Precision::fp32 && !pow_model) r.absolute_target_met = r.max_abs_vs_reference <= kAbsoluteTarget;
+  for (std::size_t i = 0; i < bands.size(); ++i) {
+    if (sq_count[i] == 0) continue;
+    bands[i].band = Bands::name(i);
+    bands[i].rms = std::sqrt(sq[i] / static_cast<double>(sq_count[i]));
+    r.bands.push_back(bands[i]);
+  }
+  return r;
+}
+
+}  // namespace
+
+bool ConformReport::passed() const {
+  if (!inputs_intact || results.empty()) return false;
+  return std::ranges::all_of(results, [](const VariantResult& r) { return r.passed(); });
+}
+
+ConformReport run_conformance(const vk::Device& device, const ConformOptions& o) {
+  const Grid grid = make_grid(o.cosine_count, o.shininess_count);
+  const bool fp16 = device.enabled_features().shader_float16;
+  std::vector<Variant> variants;
+  ConformReport report;
+  if (o.variants.empty()) {
+    variants = all_variants(fp16);
+    if (!fp16) report.skipped_variants.push_back("*_f16: the device has no shaderFloat16");
+  } else {
+    for (const auto& name : o.variants) {
+      auto v = find_variant(name, true);
+      if (!v) throw std::invalid_argument(fmt::format("unknown conformance variant '{}'", name));
+      if (v->precision == Precision::fp16 && !fp16) {
+        report.skipped_variants.push_back(name + ": the device has no shaderFloat16");
+        continue;
+      }
+      variants.push_back(*v);
+    }
+  }
+  report.device = device.info().name;
+  report.driver = device.info().driver_info;
+  report.cosines = grid.cosines.size();
+  report.shininess = grid.shininess.size();
+  for (const Variant& v : variants) report.results.push_back(check_variant(device, v, grid, o, report.inputs_intact));
+  return report;
+}
+
+}  // namespace fcomb::conform

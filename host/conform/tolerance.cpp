@@ -1,0 +1,168 @@
+#include "conform/tolerance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "models/blinn_phong.hpp"
+#include "models/f_kub2.hpp"
+#include "models/f_kv.hpp"
+#include "models/lobe_variable.hpp"
+
+namespace fcomb::conform {
+namespace {
+
+// Results this small may be flushed to zero (or be denormals): accepted as 0 within this floor.
+double underflow_floor(Precision p) { return p == Precision::fp32 ? 0x1p-126 : 0x1p-14; }
+
+struct Poly {
+  std::array<double, 4> b;
+};
+
+// Rounding bound of p(u) = b0 + u (b1 + u (b2 + u b3)) evaluated in precision p at a u that carries 2 ULP:
+// Horner's 3 mul + 3 add cost at most 6 ULP of the terms' magnitude S = sum |b_k| u^k (Higham, "Accuracy and
+// Stability of Numerical Algorithms", 5.1), storing each b_k rounds half an ULP of its term, and the error in u
+// moves p by |p'(u)| 2 ULP u. `coefficient_terms` adds what computing the coefficients on the GPU costs.
+double cubic_bound(const std::array<double, 4>& b, double u, double U, double coefficient_terms) {
+  double s = 0.0, uk = 1.0;
+  for (double bk : b) {
+    s += std::abs(bk) * uk;
+    uk *= u;
+  }
+  const double dp = std::abs(b[1] + u * (2.0 * b[2] + 3.0 * u * b[3]));
+  return U * (6.5 * s + 2.0 * u * dp + coefficient_terms);
+}
+
+// The in-shader fits: each t-form coefficient is a cubic in n evaluated by Horner (6 ULP of sum |coef_j| n^j).
+double fit_coefficient_terms(double n, double t) {
+  const auto f = f_kub2_fit_polynomials(n);
+  double total = 0.0, tk = 1.0;
+  for (int k = 0; k < 4; ++k) {
+    // t-form coefficient k as combinations of A2, B2, C2: s0 = A+B+C, P1 = -(3A+2B+C), P2 = 3A+B, P3 = -A.
+    static constexpr double wa[4] = {1, 3, 3, 1}, wb[4] = {1, 2, 1, 0}, wc[4] = {1, 1, 0, 0};
+    double m = 0.0, nj = 1.0;
+    for (int j = 0; j < 4; ++j) {
+      m += std::abs(wa[k] * f.A2[j] + wb[k] * f.B2[j] + wc[k] * f.C2[j]) * nj;
+      nj *= n;
+    }
+    total += 6.0 * m * tk;
+    tk *= t;
+  }
+  return total;
+}
+
+// F_COMB's F_KV side in u: c (1 - 0.786 u) = 1 - (0.786 + 1/n) u + (0.786/n) u^2.
+std::array<double, 4> epicenter_coefficients(double n) { return {1.0, -(kFkvSlope + 1.0 / n), kFkvSlope / n, 0.0}; }
+
+// The tolerance of the reference at cosine c (already clamped to [0, 1]) with value `value`.
+double tolerance_at(const Variant& v, const ModelInstance& ref, double c, double value) {
+  const double U = ulp(v.precision), n = ref.n(), u = lobe_u(c, n);
+  const double floor = underflow_floor(v.precision);
+  switch (v.reference) {
+    case Model::blinn_phong:
+    case Model::phong: {
+      if (c <= 0.0) return floor;
+      // pow(c, n) = exp2(n log2 c): log2 c carries 2^-21 absolute on [0.5, 2), else 3 ULP; the product 1 ULP;
+      // exp2 (3 + 2|z|) ULP; an absolute error d in z is a relative error ln2 d in the result.
+      const double lg = std::log2(c), z = n * lg;
+      const double log_err = (c >= 0.5) ? 0x1p-21 : 3.0 * U * std::abs(lg);
+      const double z_err = n * log_err + U * std::abs(z);
+      return (std::log(2.0) * z_err + U * (3.0 + 2.0 * std::abs(z))) * value + floor;
+    }
+    case Model::schlick:
+      // u (2 ULP), u + c (1), division (2.5 ULP): 5.5 ULP of the result.
+      return 5.5 * U * value + floor;
+    case Model::spherical_gaussian:
+      // exp(-u): (3 + 2u) ULP, plus u's 2 ULP as a relative error 2 ULP u of the result.
+      return U * (3.0 + 4.0 * u) * value + floor;
+    case Model::f_kv: {
+      // c (1 - k u): k u 3.5 ULP (k = 0.786 rounded, u 2, product 1), 1 - k u and c (...) 1 each, and for
+      // float16 c = 1 - t one more.
+      const double ku = kFkvSlope * u;
+      return U * c * (3.5 * ku + 3.0 * std::abs(1.0 - ku)) + floor;
+    }
+    case Model::f_kub:
+    case Model::f_kub2:
+      return cubic_bound(ref.cubic()->b, u, U, 0.0) + floor;
+    case Model::f_comb: {
+      const FcombParameters& p = *ref.comb();
+      const bool head = u <= p.u_connect;
+      const auto b = head ? epicenter_coefficients(n) : p.kub2.b;
+      const double extra = v.paper_fit_in_shader && !head ? fit_coefficient_terms(n, u / n)
+                           : v.paper_fit_in_shader        ? 6.0 * (1.0 + kFkvSlope * n * (u / n) * 2.0)
+                                                          : 0.0;
+      return cubic_bound(b, u, U, extra) + floor;
+    }
+  }
+  return floor;
+}
+
+// A branch of the reference's piecewise definition: where it switches (in u), how much relative rounding that
+// threshold carries on the GPU (host-computed: stored in the precision, half an ULP; in-shader fits: computed
+// through sqrt and a division, 32 ULP by the same op counting), and the value of the other side at c.
+struct Branch {
+  double u_threshold;
+  double rel;
+  double (*other_side)(const ModelInstance&, double c, bool below);
+};
+
+double cubic_of(const CubicCoefficients& k, double c, bool below) {
+  // below the threshold the reference uses the cubic, so the other side is the cut (0), and vice versa
+  return below ? 0.0 : std::clamp(cubic_u_form(k, lobe_u(c, k.n)), 0.0, 1.0);
+}
+double tail_other(const ModelInstance& m, double c, bool below) {
+  return cubic_of(m.cubic() ? *m.cubic() : m.comb()->kub2, c, below);
+}
+double junction_other(const ModelInstance& m, double c, bool below) {
+  const FcombParameters& p = *m.comb();
+  return below ? std::clamp(cubic_u_form(p.kub2, lobe_u(c, p.n)), 0.0, 1.0) : f_kv(c, p.n);
+}
+
+std::vector<Branch> branches(const Variant& v, const ModelInstance& ref) {
+  const double U = ulp(v.precision);
+  const double rel = v.paper_fit_in_shader ? 32.0 * U : 0.5 * U;
+  std::vector<Branch> out;
+  if (const auto* k = ref.cubic()) out.push_back({k->u_tail, rel, tail_other});
+  if (const auto* p = ref.comb()) {
+    out.push_back({p->u_connect, rel, junction_other});
+    out.push_back({p->kub2.u_tail, rel, tail_other});
+  }
+  return out;
+}
+
+}  // namespace
+
+double ulp(Precision p) { return p == Precision::fp32 ? 0x1p-23 : 0x1p-10; }
+
+double reference_cosine(const Variant& v, float x) {
+  if (v.precision == Precision::fp32) return clamp_cosine(x);
+  const double t16 = static_cast<double>(static_cast<_Float16>(x));
+  const double t = t16 < 1.0 ? std::max(t16, 0.0) : 1.0;  // NaN compares false -> 1
+  return 1.0 - t;
+}
+
+std::vector<Expected> expected_values(const Variant& v, const ModelInstance& ref, float x) {
+  std::vector<Expected> out;
+  auto add = [&](double c) {
+    c = clamp_cosine(c);
+    const double value = ref(c);
+    out.push_back({value, tolerance_at(v, ref, c, value)});
+  };
+  const double c = reference_cosine(v, x);
+  add(c);
+  // A denormal input may be flushed to 0 (fp32 c, or t in float16).
+  if (std::fpclassify(x) == FP_SUBNORMAL) add(v.precision == Precision::fp32 ? 0.0 : 1.0);
+  const double n = ref.n(), cc = clamp_cosine(c), u = lobe_u(cc, n), U = ulp(v.precision);
+  for (const Branch& b : branches(v, ref)) {
+    // The GPU's u carries 2 ULP (3 with float16's rounding of n), the threshold b.rel: within that, the GPU
+    // may take either side, so the other side's value at the same c is also correct.
+    const double slack = 3.0 * U * u + b.rel * b.u_threshold;
+    if (std::abs(u - b.u_threshold) <= slack) {
+      const double value = b.other_side(ref, cc, u <= b.u_threshold);
+      out.push_back({value, tolerance_at(v, ref, cc, value)});
+    }
+  }
+  return out;
+}
+
+}  // namespace fcomb::conform

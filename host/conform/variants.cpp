@@ -1,0 +1,41 @@
+#include "conform/variants.hpp"
+
+#include <algorithm>
+
+#include "gpu/lobe_params.hpp"
+#include "models/domain.hpp"
+
+namespace fcomb::conform {
+
+std::vector<Variant> all_variants(bool with_fp16) {
+  std::vector<Variant> v;
+  for (Model m : kAllModels) v.push_back({std::string(to_string(m)), gpu::glsl_model_id(m), Precision::fp32, m});
+  v.push_back({"f_comb_fit", gpu::kGlslModelFcombFit, Precision::fp32, Model::f_comb, true});
+  if (with_fp16) {
+    for (Model m : {Model::f_kv, Model::f_kub, Model::f_kub2, Model::f_comb}) {
+      v.push_back({std::string(to_string(m)) + "_f16", gpu::glsl_model_id(m), Precision::fp16, m});
+    }
+  }
+  return v;
+}
+
+std::optional<Variant> find_variant(const std::string& name, bool with_fp16) {
+  for (const Variant& v : all_variants(with_fp16)) {
+    if (v.name == name) return v;
+  }
+  return std::nullopt;
+}
+
+std::optional<ModelInstance> reference_instance(const Variant& v, double n, CoeffSource source) {
+  try {
+    if (v.paper_fit_in_shader) {
+      return ModelInstance(Model::f_comb, std::clamp(n, kPaperFitMinN, kPaperFitMaxN), CoeffSource::paper_fit);
+    }
+    if (!supports_source(v.reference, source)) source = CoeffSource::exact;
+    return ModelInstance(v.reference, n, source);
+  } catch (const DomainError&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace fcomb::conform

@@ -1,0 +1,31 @@
+// The per-material parameter block the shaders read (GLSL struct FcombLobe in shaders/include/fcomb/lobe.glsl),
+// filled from a model instance's host-computed coefficients.
+#pragma once
+
+#include <cstddef>
+
+#include "models/model.hpp"
+
+namespace fcomb::gpu {
+
+// Mirrors `struct FcombLobe { vec4 cubic; vec4 epicenter; vec4 shape; }`: vec4 members only, so the layout is
+// the same under std140 (UBO) and std430 (SSBO, push constants), and arrays of it have a 48-byte stride.
+struct alignas(16) LobeParams {
+  float cubic[4];      // b0..b3: the cubic in u = n (1 - c) (F_KUB, F_KUB2, F_COMB's falloff)
+  float epicenter[4];  // F_COMB's F_KV part as a cubic in u: 1, -(0.786 + 1/n), 0.786/n, 0
+  float shape[4];      // n, u_tail, u_connect, 0
+};
+static_assert(offsetof(LobeParams, cubic) == 0);
+static_assert(offsetof(LobeParams, epicenter) == 16);
+static_assert(offsetof(LobeParams, shape) == 32);
+static_assert(sizeof(LobeParams) == 48);
+
+// The block for one instance. Models without coefficients only fill shape.x = n; F_KUB/F_KUB2 have
+// u_connect = -1 (never true). Conversion to float rounds each value to nearest.
+LobeParams lobe_params(const ModelInstance& m);
+
+// The GLSL model id (FCOMB_MODEL_* in lobe.glsl): fcomb::Model's order, plus the in-shader fits variant.
+inline int glsl_model_id(Model m) { return static_cast<int>(m); }
+inline constexpr int kGlslModelFcombFit = 8;
+
+}  // namespace fcomb::gpu

@@ -1,0 +1,46 @@
+// fcomb lobe basics: model ids, the per-material parameter block, the clamped cosine and u = n (1 - c).
+// Library GLSL: no #version, no bindings; Vulkan GLSL 450 and GLSL ES 3.10. Include with
+// GL_GOOGLE_include_directive, or use the single-file build.
+#ifndef FCOMB_LOBE_GLSL
+#define FCOMB_LOBE_GLSL
+
+// Model ids; the order is fcomb::Model's in host/models/model.hpp (tests/glsl_ids_test.cpp checks it).
+#define FCOMB_MODEL_BLINN_PHONG 0
+#define FCOMB_MODEL_PHONG 1
+#define FCOMB_MODEL_SCHLICK 2
+#define FCOMB_MODEL_SPHERICAL_GAUSSIAN 3
+#define FCOMB_MODEL_F_KV 4
+#define FCOMB_MODEL_F_KUB 5
+#define FCOMB_MODEL_F_KUB2 6
+#define FCOMB_MODEL_F_COMB 7
+// F_COMB with its coefficients evaluated in the shader from n (the paper's power-of-two fits), for shininess
+// that varies per pixel. Costlier; valid for n in [5, 256] (n is clamped into that range).
+#define FCOMB_MODEL_F_COMB_FIT 8
+
+// One material's lobe, computed on the host (fcomb::gpu::LobeParams mirrors it; std140 and std430 alike):
+//   cubic = (b0, b1, b2, b3): the cubic in its stable form p(u) = b0 + u (b1 + u (b2 + u b3)) (F_KUB, F_KUB2,
+//           and F_COMB's F_KUB2 part); unused by the other models.
+//   epicenter = F_COMB's F_KV part written as a cubic in u, exactly: c (1 - 0.786 u) with c = 1 - u/n is
+//           1 - (0.786 + 1/n) u + (0.786/n) u^2, so (1, -(0.786 + 1/n), 0.786/n, 0). Lets F_COMB select
+//           coefficients instead of branching between two polynomials.
+//   shape = (n, u_tail, u_connect, 0): shininess, the cubic's cut (0 for u > u_tail), F_COMB's junction
+//           (F_KV for u <= u_connect).
+struct FcombLobe {
+  vec4 cubic;
+  vec4 epicenter;
+  vec4 shape;
+};
+
+// c = cos(angle) clamped to [0, 1]. NaN and c <= 0 give 0 (the comparison is false for NaN); c > 1 from
+// unnormalised vectors gives 1. Cost: 1 cmp, 1 min, 1 select.
+float fcomb_clamp_cosine(float c) {
+  return c > 0.0 ? min(c, 1.0) : 0.0;
+}
+
+// u = n (1 - c) for c in [0, 1]. 1 - c is exact for c in [0.5, 1] (Sterbenz), so u carries one rounding.
+// Written as n * (1 - c), never n - n c, which cancels near c = 1. Cost: 1 add, 1 mul.
+float fcomb_lobe_u(float c, float n) {
+  return n * (1.0 - c);
+}
+
+#endif  // FCOMB_LOBE_GLSL

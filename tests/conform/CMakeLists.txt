@@ -1,0 +1,17 @@
+# The conformance harness on lavapipe, including kernels that are wrong on purpose.
+fcomb_add_spirv(fcomb_conform_test_shaders FCOMB_CONFORM_TEST_SPV
+  shaders/broken_no_cosine_clamp.comp
+  shaders/broken_no_result_clamp.comp
+  shaders/broken_skips_writes.comp
+  INCLUDE_DIRS ${FCOMB_GLSL_INCLUDE_DIR}
+  OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
+)
+add_executable(fcomb_conform_tests conform_test.cpp)
+add_dependencies(fcomb_conform_tests fcomb_conform_test_shaders)
+target_link_libraries(fcomb_conform_tests PRIVATE fcomb_conform GTest::gtest_main)
+target_compile_definitions(fcomb_conform_tests PRIVATE FCOMB_CONFORM_TEST_SPIRV_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+gtest_discover_tests(fcomb_conform_tests
+  TEST_PREFIX "conform."
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600
+)

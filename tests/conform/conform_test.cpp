@@ -1,0 +1,158 @@
+// The conformance harness on lavapipe with validation on: it passes the real kernels and fails wrong ones.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "conform/harness.hpp"
+#include "conform/tolerance.hpp"
+#include "fcomb/vk/device.hpp"
+#include "fcomb/vk/instance.hpp"
+#include "fcomb/vk/physical_device.hpp"
+#include "fcomb/vk/shader.hpp"
+#include "gpu/lobe_params.hpp"
+
+namespace fcomb::conform {
+namespace {
+
+class Conform : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    vk::InstanceOptions io;
+    io.validation = true;
+    io.synchronization_validation = true;
+    instance_ = std::make_unique<vk::Instance>(io);
+    vk::DeviceOptions dopt;
+    dopt.selector = "llvmpipe";
+    dopt.features.shader_float16 = true;
+    device_ = std::make_unique<vk::Device>(*instance_, dopt);
+  }
+  void TearDown() override {
+    auto log = instance_->shared_log();
+    device_.reset();
+    instance_.reset();
+    EXPECT_EQ(log->count(), 0u) << log->summary();
+  }
+  static ConformOptions small(std::vector<std::string> variants) {
+    ConformOptions o;
+    o.cosine_count = 1024;
+    o.shininess_count = 24;
+    o.variants = std::move(variants);
+    return o;
+  }
+  static std::vector<uint32_t> kernel(const char* name) {
+    return vk::load_spirv(std::filesystem::path(FCOMB_CONFORM_TEST_SPIRV_DIR) / name);
+  }
+  std::unique_ptr<vk::Instance> instance_;
+  std::unique_ptr<vk::Device> device_;
+};
+
+// The full default grid, every variant: what `fcomb conform` runs.
+TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
+  const ConformReport r = run_conformance(*device_, ConformOptions{});
+  ASSERT_EQ(r.results.size(), 13u);  // 8 models + in-shader fits + 4 float16
+  for (const auto& v : r.results) {
+    EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
+    EXPECT_EQ(v.checked, r.cosines * r.shininess + (v.variant.precision == Precision::fp16 ? 3 * r.shininess : 0));
+    EXPECT_EQ(v.unwritten, 0u);
+    EXPECT_EQ(v.non_finite, 0u);
+  }
+  EXPECT_TRUE(r.inputs_intact);
+  EXPECT_TRUE(r.passed());
+}
+
+// The stability target: every float32 model but pow within 2e-6 of the double evaluation of the same formula.
+TEST_F(Conform, Float32ModelsMeetTheAbsoluteTarget) {
+  const ConformReport r = run_conformance(*device_, ConformOptions{});
+  for (const auto& v : r.results) {
+    if (v.variant.precision != Precision::fp32 || v.variant.reference == Model::blinn_phong ||
+        v.variant.reference == Model::phong) {
+      continue;
+    }
+    EXPECT_LE(v.max_abs_vs_reference, kAbsoluteTarget) << v.variant.name;
+  }
+}
+
+TEST_F(Conform, PaperSourcesPassToo) {
+  for (auto s : {CoeffSource::paper_closed_form, CoeffSource::paper_fit}) {
+    ConformOptions o = small({"f_kub", "f_kub2", "f_comb"});
+    o.source = s;
+    EXPECT_TRUE(run_conformance(*device_, o).passed()) << to_string(s);
+  }
+}
+
+TEST_F(Conform, FailsOnACoefficientPerturbedBy1e4) {
+  ConformOptions o = small({"f_kub", "f_kub2", "f_comb"});
+  o.perturb_b1 = 1e-4;
+  const ConformReport r = run_conformance(*device_, o);
+  EXPECT_FALSE(r.passed());
+  for (const auto& v : r.results) EXPECT_GT(v.failures, 0u) << v.variant.name;
+}
+
+TEST_F(Conform, FailsOnASwappedModel) {
+  ConformOptions o = small({"f_comb"});
+  o.glsl_model_override = gpu::glsl_model_id(Model::f_kub);
+  const ConformReport r = run_conformance(*device_, o);
+  EXPECT_FALSE(r.passed());
+  EXPECT_GT(r.results.at(0).failures, 1000u);
+}
+
+TEST_F(Conform, FailsOnAMissingCosineClamp) {
+  ConformOptions o = small({"f_comb"});
+  o.spirv_override = kernel("broken_no_cosine_clamp.comp.spv");
+  const ConformReport r = run_conformance(*device_, o);
+  EXPECT_FALSE(r.passed());
+  EXPECT_GT(r.results.at(0).failures, 0u);
+  EXPECT_GT(r.results.at(0).out_of_range, 0u);
+  ASSERT_FALSE(r.results.at(0).worst.empty());
+}
+
+TEST_F(Conform, FailsOnAMissingResultClamp) {
+  ConformOptions o = small({"f_kub2"});
+  o.spirv_override = kernel("broken_no_result_clamp.comp.spv");
+  const ConformReport r = run_conformance(*device_, o);
+  EXPECT_FALSE(r.passed());
+  EXPECT_GT(r.results.at(0).out_of_range, 0u);
+}
+
+TEST_F(Conform, FailsWhenResultsAreNotWritten) {
+  ConformOptions o = small({"f_comb"});
+  o.spirv_override = kernel("broken_skips_writes.comp.spv");
+  const ConformReport r = run_conformance(*device_, o);
+  EXPECT_FALSE(r.passed());
+  EXPECT_GT(r.results.at(0).unwritten, 0u);
+  EXPECT_EQ(r.results.at(0).failures, 0u);  // what was written is right: only the sentinel catches it
+}
+
+TEST_F(Conform, UnknownVariantIsRejected) {
+  EXPECT_THROW(run_conformance(*device_, small({"f_cube"})), std::invalid_argument);
+}
+
+// Tolerances are derived, not tuned: spot values of the derivation.
+TEST(Tolerance, DerivedBoundsHaveTheDocumentedSize) {
+  const Variant comb = *find_variant("f_comb", true);
+  const ModelInstance m(Model::f_comb, 80.0);
+  const auto e = expected_values(comb, m, 0.99f);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_GT(e[0].tolerance, 1e-7);
+  EXPECT_LT(e[0].tolerance, 2e-6);
+  // pow at n = 2048, c^n ~ 0.5: the spec bound is ~7e-4 relative (shared/notes/vulkan-lavapipe.md, sec. 1).
+  const Variant bp = *find_variant("blinn_phong", true);
+  const ModelInstance p(Model::blinn_phong, 2048.0);
+  const float c = static_cast<float>(std::pow(0.5, 1.0 / 2048.0));
+  const auto ep = expected_values(bp, p, c);
+  EXPECT_NEAR(ep[0].tolerance / ep[0].value, 7.1e-4, 0.7e-4);
+}
+
+TEST(Tolerance, ThresholdsAcceptEitherSide) {
+  const Variant comb = *find_variant("f_comb", true);
+  // n = 1: u = 1 - c, so the float nearest the junction is within its rounding slack (at large n the float
+  // grid of c is coarser than the slack and never lands there).
+  const ModelInstance m(Model::f_comb, 1.0);
+  const float c = static_cast<float>(1.0 - m.comb()->u_connect);
+  EXPECT_EQ(expected_values(comb, m, c).size(), 2u);
+  EXPECT_EQ(expected_values(comb, m, 0.99f).size(), 1u);
+}
+
+}  // namespace
+}  // namespace fcomb::conform
