@@ -15,8 +15,10 @@ add_executable(fcomb_host_tests
   models_test.cpp
   sources_test.cpp
   paper_claims_test.cpp
+  stability_test.cpp
 )
 target_link_libraries(fcomb_host_tests PRIVATE fcomb_analysis GTest::gtest_main)
+set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 gtest_discover_tests(fcomb_host_tests DISCOVERY_TIMEOUT 60)
 
 # The command line: exit codes, one-line errors, well-formed JSON, no half-written files.
