@@ -26,6 +26,7 @@ add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test
 
 add_subdirectory(vk)
 add_subdirectory(conform)
+add_subdirectory(glsl)
 
 # `fcomb conform` end to end on lavapipe with validation: the command users run on their own driver.
 add_test(NAME conform_cli COMMAND fcomb conform --validation --json ${CMAKE_CURRENT_BINARY_DIR}/conform.json)

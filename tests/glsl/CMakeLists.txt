@@ -1,0 +1,7 @@
+# The GLSL library: compiles standalone for Vulkan GLSL 450 and GLSL ES 3.10, ids agree with the C++ models.
+add_test(NAME glsl_library COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_library.sh ${GLSLC} ${FCOMB_GLSL_INCLUDE_DIR})
+
+add_executable(fcomb_glsl_tests glsl_ids_test.cpp)
+target_link_libraries(fcomb_glsl_tests PRIVATE fcomb_models GTest::gtest_main)
+target_compile_definitions(fcomb_glsl_tests PRIVATE FCOMB_GLSL_LOBE="${FCOMB_GLSL_INCLUDE_DIR}/fcomb/lobe.glsl")
+gtest_discover_tests(fcomb_glsl_tests DISCOVERY_TIMEOUT 60)
