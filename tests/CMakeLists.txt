@@ -21,6 +21,9 @@ target_link_libraries(fcomb_host_tests PRIVATE fcomb_analysis GTest::gtest_main)
 set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 gtest_discover_tests(fcomb_host_tests DISCOVERY_TIMEOUT 60)
 
+# The scenes in assets/ are exactly what their generators in tools/ produce, and structurally valid glTF.
+add_test(NAME assets COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/assets/check_assets.py)
+
 # The command line: exit codes, one-line errors, well-formed JSON, no half-written files.
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:fcomb>)
 
