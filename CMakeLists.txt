@@ -21,9 +21,21 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 add_subdirectory(host)
 # The GLSL pack and fcomb's kernels (compiled to SPIR-V and embedded in the executable).
 add_subdirectory(shaders)
+add_subdirectory(shaders/bench)
+add_subdirectory(host/bench)
 
 if(FCOMB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  # Pin the loader to lavapipe so results do not depend on whatever GPU the host has.
+  set(FCOMB_VK_LAVAPIPE_ICD /usr/share/vulkan/icd.d/lvp_icd.x86_64.json CACHE FILEPATH
+      "lavapipe ICD manifest the Vulkan tests run on")
+  set(FCOMB_VK_TEST_ENV
+    VK_DRIVER_FILES=${FCOMB_VK_LAVAPIPE_ICD}
+    VK_ICD_FILENAMES=${FCOMB_VK_LAVAPIPE_ICD}
+    MESA_SHADER_CACHE_DISABLE=true
+    NODEVICE_SELECT=1
+  )
   add_subdirectory(tests)
+  add_subdirectory(tests/bench)
 endif()

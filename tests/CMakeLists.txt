@@ -1,14 +1,5 @@
 include(GoogleTest)
 
-# Pin the loader to lavapipe so results do not depend on whatever GPU the host has.
-set(FCOMB_VK_LAVAPIPE_ICD /usr/share/vulkan/icd.d/lvp_icd.x86_64.json CACHE FILEPATH
-    "lavapipe ICD manifest the Vulkan tests run on")
-set(FCOMB_VK_TEST_ENV
-  VK_DRIVER_FILES=${FCOMB_VK_LAVAPIPE_ICD}
-  VK_ICD_FILENAMES=${FCOMB_VK_LAVAPIPE_ICD}
-  MESA_SHADER_CACHE_DISABLE=true
-  NODEVICE_SELECT=1
-)
 
 add_executable(fcomb_host_tests
   cubic_test.cpp

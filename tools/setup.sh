@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake ninja-build pkg-config git
   libvulkan-dev mesa-vulkan-drivers vulkan-tools vulkan-validationlayers
-  glslang-tools glslc spirv-tools spirv-cross
+  glslang-tools glslc spirv-tools spirv-cross spirv-headers
   libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools libglfw3-dev
   libgtest-dev libgmock-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   python3 python3-venv

@@ -1,0 +1,11 @@
+# fcomb_bench: speed against error — compute throughput, op counts, host coefficient cost.
+add_library(fcomb_bench STATIC
+  stats.cpp
+  kernels.cpp
+  throughput.cpp
+  opcount.cpp
+  host_cost.cpp
+  bench_report.cpp
+)
+target_include_directories(fcomb_bench PUBLIC ${PROJECT_SOURCE_DIR}/host)
+target_link_libraries(fcomb_bench PUBLIC fcomb_models fcomb::vk fcomb_bench_spirv nlohmann_json::nlohmann_json)

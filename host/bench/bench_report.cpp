@@ -1,0 +1,90 @@
+#include "bench/bench_report.hpp"
+
+#include <fmt/format.h>
+
+namespace fcomb::bench {
+namespace {
+
+nlohmann::json stats_json(const Stats& s) {
+  return {{"median", s.median}, {"p25", s.p25}, {"p75", s.p75}, {"min", s.min}, {"max", s.max}, {"count", s.count}};
+}
+
+const char* name(Distribution d) { return d == Distribution::coherent ? "coherent" : "divergent"; }
+
+}  // namespace
+
+std::string throughput_table(const ThroughputResult& r) {
+  const auto& o = r.options;
+  std::string s = fmt::format(
+      "compute throughput, n = {:g}, {} inputs ({}), {} evaluations per invocation, {} repetitions after {} "
+      "warm-up:\n\n"
+      "| kernel | median time (ms) | IQR (ms) | Gevals/s | time / pow (median [IQR]) | net of loop / pow | note |\n"
+      "|---|---|---|---|---|---|---|\n",
+      o.shininess, o.invocations, name(o.distribution), o.iterations, o.repetitions, o.warmup);
+  for (const auto& k : r.kernels) {
+    s += fmt::format("| {} | {:.3f} | {:.3f}-{:.3f} | {:.3f} | {:.3f} [{:.3f}, {:.3f}] | {:.3f} | {} |\n", k.kernel.name,
+                     k.time_ns.median * 1e-6, k.time_ns.p25 * 1e-6, k.time_ns.p75 * 1e-6,
+                     k.evaluations_per_second * 1e-9, k.ratio_to_pow.median, k.ratio_to_pow.p25, k.ratio_to_pow.p75,
+                     k.net_ratio_to_pow.median, k.kernel.note);
+  }
+  return s;
+}
+
+std::string op_count_table(const BenchReport& r) {
+  std::string s =
+      "| model | add/mul | fma | div | min/max/clamp | transcendental | compare | select | branch | total |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [model, c] : r.op_counts) {
+    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", model, c.add_mul, c.fma, c.div,
+                     c.min_max_clamp, c.transcendental, c.compare, c.select, c.branch, c.total());
+  }
+  return s;
+}
+
+std::string host_cost_table(const BenchReport& r) {
+  std::string s = "| model | source | ns per material (median) | IQR |\n|---|---|---|---|\n";
+  for (const auto& h : r.host_cost) {
+    s += fmt::format("| {} | {} | {:.0f} | {:.0f}-{:.0f} |\n", h.model, h.source, h.ns.median, h.ns.p25, h.ns.p75);
+  }
+  return s;
+}
+
+std::string scaling_table(const BenchReport& r) {
+  std::string s = "| kernel | evaluations | median time (ms) | Gevals/s |\n|---|---|---|---|\n";
+  for (const auto& p : r.scaling) {
+    s += fmt::format("| {} | 2^{:.0f} | {:.3f} | {:.3f} |\n", p.kernel, std::log2(p.evaluations), p.time_ns.median * 1e-6,
+                     p.evaluations_per_second * 1e-9);
+  }
+  return s;
+}
+
+nlohmann::json to_json(const BenchReport& r) {
+  nlohmann::json j = {{"device", r.device}, {"driver", r.driver}};
+  for (const auto& t : r.throughput) {
+    nlohmann::json jt = {{"distribution", name(t.options.distribution)}, {"shininess", t.options.shininess},
+                         {"invocations", t.options.invocations}, {"iterations", t.options.iterations},
+                         {"repetitions", t.options.repetitions}, {"warmup", t.options.warmup}};
+    for (const auto& k : t.kernels) {
+      jt["kernels"].push_back({{"name", k.kernel.name}, {"note", k.kernel.note}, {"fp16", k.kernel.fp16},
+                               {"time_ns", stats_json(k.time_ns)}, {"ratio_to_pow", stats_json(k.ratio_to_pow)},
+                               {"net_ratio_to_pow", stats_json(k.net_ratio_to_pow)},
+                               {"evaluations_per_second", k.evaluations_per_second}, {"checksum", k.checksum}});
+    }
+    j["throughput"].push_back(jt);
+  }
+  for (const auto& p : r.scaling) {
+    j["scaling"].push_back({{"kernel", p.kernel}, {"evaluations", p.evaluations}, {"time_ns", stats_json(p.time_ns)},
+                            {"evaluations_per_second", p.evaluations_per_second}});
+  }
+  for (const auto& [model, c] : r.op_counts) {
+    j["op_counts"][model] = {{"add_mul", c.add_mul}, {"fma", c.fma}, {"div", c.div}, {"min_max_clamp", c.min_max_clamp},
+                             {"transcendental", c.transcendental}, {"compare", c.compare}, {"select", c.select},
+                             {"branch", c.branch}, {"convert", c.convert}, {"total", c.total()}};
+  }
+  for (const auto& h : r.host_cost) {
+    j["host_cost"].push_back({{"model", h.model}, {"source", h.source}, {"ns", stats_json(h.ns)}});
+  }
+  return j;
+}
+
+}  // namespace fcomb::bench

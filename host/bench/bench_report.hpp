@@ -1,0 +1,42 @@
+// The benchmark's results as tables and JSON.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/host_cost.hpp"
+#include "bench/opcount.hpp"
+#include "bench/throughput.hpp"
+
+namespace fcomb::bench {
+
+struct ScalingPoint {
+  std::string kernel;
+  double evaluations = 0.0;
+  Stats time_ns;
+  double evaluations_per_second = 0.0;
+};
+
+struct HostCostRow {
+  std::string model;
+  std::string source;
+  Stats ns;
+};
+
+struct BenchReport {
+  std::string device, driver;
+  std::vector<ThroughputResult> throughput;  // one per input distribution
+  std::vector<ScalingPoint> scaling;
+  std::vector<std::pair<std::string, OpCounts>> op_counts;
+  std::vector<HostCostRow> host_cost;
+};
+
+std::string throughput_table(const ThroughputResult& r);
+std::string op_count_table(const BenchReport& r);
+std::string host_cost_table(const BenchReport& r);
+std::string scaling_table(const BenchReport& r);
+nlohmann::json to_json(const BenchReport& r);
+
+}  // namespace fcomb::bench

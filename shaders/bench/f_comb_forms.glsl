@@ -1,0 +1,28 @@
+#ifndef FCOMB_BENCH_F_COMB_FORMS_GLSL
+#define FCOMB_BENCH_F_COMB_FORMS_GLSL
+// The ways F_COMB can be written, for the benchmark to compare with the library's coefficient select
+// (fcomb_f_comb). Not part of the library: they compute the same function, only slower on SIMD hardware.
+#include "fcomb/cubic.glsl"
+#include "fcomb/f_kv.glsl"
+
+// As the paper describes it: if in the epicenter, F_KV, else F_KUB2. Lanes on both sides of the junction
+// execute both paths. Cost: the cheaper side or both, plus a divergent branch.
+float fcomb_f_comb_branch(float c, FcombLobe lobe) {
+  c = fcomb_clamp_cosine(c);
+  float u = fcomb_lobe_u(c, lobe.shape.x);
+  if (u <= lobe.shape.z) {
+    return max(0.0, c * (1.0 - FCOMB_F_KV_SLOPE * u));
+  }
+  return fcomb_cubic_lobe(u, lobe.cubic, lobe.shape.y);
+}
+
+// Both sides evaluated, the result selected: no branch, but both polynomials' cost.
+float fcomb_f_comb_both(float c, FcombLobe lobe) {
+  c = fcomb_clamp_cosine(c);
+  float u = fcomb_lobe_u(c, lobe.shape.x);
+  float kv = max(0.0, c * (1.0 - FCOMB_F_KV_SLOPE * u));
+  float cubic = fcomb_cubic_lobe(u, lobe.cubic, lobe.shape.y);
+  return u <= lobe.shape.z ? kv : cubic;
+}
+
+#endif  // FCOMB_BENCH_F_COMB_FORMS_GLSL

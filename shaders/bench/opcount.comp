@@ -1,0 +1,15 @@
+#version 450
+// One model, fixed at compile time (-DOPCOUNT_MODEL=id) and optimised (glslc -O), so the SPIR-V holds exactly
+// that model's instructions: the benchmark counts them.
+#extension GL_GOOGLE_include_directive : require
+#include "bench_models.glsl"
+
+layout(local_size_x = 64) in;
+layout(std430, binding = 0) readonly buffer Cosines { float cosines[]; };
+layout(std430, binding = 1) readonly buffer Lobes { FcombLobe lobes[]; };
+layout(std430, binding = 2) writeonly buffer Results { float results[]; };
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  results[i] = fcomb_bench_model(OPCOUNT_MODEL, cosines[i], lobes[0]);
+}

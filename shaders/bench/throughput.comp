@@ -1,0 +1,30 @@
+#version 450
+// ALU-bound throughput kernel: each invocation evaluates the model ITERATIONS times on cosines that drift by a
+// runtime step (so nothing folds), accumulates, and writes one result.
+#extension GL_GOOGLE_include_directive : require
+#include "bench_models.glsl"
+
+layout(constant_id = 0) const int FCOMB_MODEL = FCOMB_MODEL_F_COMB;
+layout(local_size_x_id = 1) in;
+layout(constant_id = 2) const int ITERATIONS = 64;
+
+layout(std430, binding = 0) readonly buffer Cosines { float cosines[]; };
+layout(std430, binding = 1) readonly buffer Lobes { FcombLobe lobes[]; };
+layout(std430, binding = 2) writeonly buffer Results { float results[]; };
+layout(push_constant) uniform Params {
+  uint count;
+  float step;  // cosine drift per iteration; small enough to stay in the lobe
+} params;
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= params.count) return;
+  FcombLobe lobe = lobes[0];
+  float c = cosines[i];
+  float acc = 0.0;
+  for (int k = 0; k < ITERATIONS; ++k) {
+    acc += fcomb_bench_model(FCOMB_MODEL, c, lobe);
+    c -= params.step;
+  }
+  results[i] = acc;
+}

@@ -1,0 +1,41 @@
+#version 450
+// The throughput kernel for the float16 path: t = 1 - c is formed in float32 and converted once per
+// evaluation (what a shader that keeps N.H in float32 would do), the model runs in float16.
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require
+#include "fcomb/f16.glsl"
+
+layout(constant_id = 0) const int FCOMB_MODEL = FCOMB_MODEL_F_COMB;
+layout(local_size_x_id = 1) in;
+layout(constant_id = 2) const int ITERATIONS = 64;
+
+layout(std430, binding = 0) readonly buffer Cosines { float cosines[]; };
+layout(std430, binding = 1) readonly buffer Lobes { FcombLobe lobes[]; };
+layout(std430, binding = 2) writeonly buffer Results { float results[]; };
+layout(push_constant) uniform Params {
+  uint count;
+  float step;
+} params;
+
+float16_t evaluate(float16_t t, FcombLobe16 lobe) {
+  switch (FCOMB_MODEL) {
+    case FCOMB_MODEL_F_KV: return fcomb_f_kv_f16(t, lobe.shape.x);
+    case FCOMB_MODEL_F_KUB: return fcomb_f_kub_f16(t, lobe);
+    case FCOMB_MODEL_F_KUB2: return fcomb_f_kub2_f16(t, lobe);
+    case FCOMB_MODEL_F_COMB: return fcomb_f_comb_f16(t, lobe);
+  }
+  return t;
+}
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= params.count) return;
+  FcombLobe16 lobe = fcomb_lobe16(lobes[0]);
+  float c = cosines[i];
+  float16_t acc = float16_t(0.0);
+  for (int k = 0; k < ITERATIONS; ++k) {
+    acc += evaluate(float16_t(1.0 - c), lobe);
+    c -= params.step;
+  }
+  results[i] = float(acc);
+}

@@ -1,0 +1,105 @@
+// A tiny benchmark run: it runs, its output is well formed, and the kernels computed what they claim. No timing
+// is asserted (benchmarks are not tests).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "bench/bench_report.hpp"
+#include "bench/bench_spirv.hpp"
+#include "bench/host_cost.hpp"
+#include "bench/opcount.hpp"
+#include "bench/throughput.hpp"
+#include "fcomb/vk/device.hpp"
+#include "fcomb/vk/instance.hpp"
+
+namespace fcomb::bench {
+namespace {
+
+class BenchSmoke : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    vk::InstanceOptions io;
+    io.validation = true;
+    io.synchronization_validation = true;
+    instance_ = std::make_unique<vk::Instance>(io);
+    vk::DeviceOptions d;
+    d.selector = "llvmpipe";
+    d.features.shader_float16 = true;
+    device_ = std::make_unique<vk::Device>(*instance_, d);
+  }
+  void TearDown() override {
+    auto log = instance_->shared_log();
+    device_.reset();
+    instance_.reset();
+    EXPECT_EQ(log->count(), 0u) << log->summary();
+  }
+  std::unique_ptr<vk::Instance> instance_;
+  std::unique_ptr<vk::Device> device_;
+};
+
+TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
+  ThroughputOptions o;
+  o.kernels = all_kernels(true);
+  o.invocations = 1024;
+  o.iterations = 4;
+  o.repetitions = 3;
+  o.warmup = 1;
+  const ThroughputResult r = measure_throughput(*device_, o);
+  ASSERT_EQ(r.kernels.size(), o.kernels.size());
+  const auto cosines = benchmark_cosines(o.shininess, o.invocations, o.distribution);
+  const float step = static_cast<float>(0.01 * (1.25 * ModelInstance(Model::f_comb, 80.0).comb()->kub2.u_tail) / 80.0 / 4);
+  for (const auto& k : r.kernels) {
+    EXPECT_EQ(k.time_ns.count, 3u) << k.kernel.name;
+    EXPECT_GT(k.time_ns.median, 0.0) << k.kernel.name;
+    EXPECT_TRUE(std::isfinite(k.checksum)) << k.kernel.name;
+    EXPECT_GT(k.evaluations_per_second, 0.0) << k.kernel.name;
+    // The checksum is the sum over invocations and iterations of the model: recompute it on the CPU.
+    if (k.kernel.name == "empty") continue;
+    const Model m = k.kernel.name == "f_comb_fit" || k.kernel.name.rfind("f_comb", 0) == 0 ? Model::f_comb
+                                                                                            : k.kernel.coefficients;
+    const ModelInstance ref = k.kernel.name == "f_comb_fit" ? ModelInstance(Model::f_comb, 80.0, CoeffSource::paper_fit)
+                                                            : ModelInstance(m, 80.0);
+    double expected = 0.0;
+    for (float c0 : cosines) {
+      float c = c0;
+      for (int it = 0; it < 4; ++it) {
+        expected += ref(c);
+        c -= step;
+      }
+    }
+    const double tol = k.kernel.fp16 ? 5e-3 : 1e-4;
+    EXPECT_NEAR(k.checksum / expected, 1.0, tol) << k.kernel.name;
+  }
+  const std::string table = throughput_table(r);
+  EXPECT_NE(table.find("| f_comb_branch |"), std::string::npos);
+}
+
+TEST(BenchOps, CountsComeFromTheSpirv) {
+  const OpCounts pow = count_ops(gpu::bench_spirv("opcount_0.spv"));
+  const OpCounts comb = count_ops(gpu::bench_spirv("opcount_7.spv"));
+  const OpCounts empty = count_ops(gpu::bench_spirv("opcount_100.spv"));
+  EXPECT_GE(pow.transcendental, 1);
+  EXPECT_EQ(comb.transcendental, 0);
+  EXPECT_GE(comb.fma + comb.add_mul, 3);  // at least the three Horner steps
+  EXPECT_LT(empty.total(), comb.total());
+  EXPECT_THROW(count_ops(std::vector<uint32_t>{1, 2, 3}), std::invalid_argument);
+}
+
+TEST(BenchHost, CoefficientCostIsMeasured) {
+  const Stats s = coefficient_cost_ns(Model::f_comb, 80.0, CoeffSource::exact, 3, 5);
+  EXPECT_EQ(s.count, 3u);
+  EXPECT_GT(s.median, 0.0);
+}
+
+TEST(BenchStats, QuantilesOfAKnownSample) {
+  const Stats s = summarize({5, 1, 4, 2, 3});
+  EXPECT_EQ(s.median, 3.0);
+  EXPECT_EQ(s.p25, 2.0);
+  EXPECT_EQ(s.p75, 4.0);
+  EXPECT_EQ(s.min, 1.0);
+  EXPECT_EQ(s.max, 5.0);
+}
+
+}  // namespace
+}  // namespace fcomb::bench
