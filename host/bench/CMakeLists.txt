@@ -9,3 +9,7 @@ add_library(fcomb_bench STATIC
 )
 target_include_directories(fcomb_bench PUBLIC ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(fcomb_bench PUBLIC fcomb_models fcomb::vk fcomb_bench_spirv nlohmann_json::nlohmann_json)
+
+# The `fcomb bench` subcommand lives with the library it drives.
+target_sources(fcomb PRIVATE ${PROJECT_SOURCE_DIR}/host/cli/cmd_bench.cpp)
+target_link_libraries(fcomb PRIVATE fcomb_bench)
