@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "models/f_comb.hpp"
 #include "models/f_kub.hpp"
 #include "models/f_kub2.hpp"
 #include "models/lobe_variable.hpp"
@@ -100,6 +101,43 @@ TEST(Cubic, TailRuleRemovesTheBlowUp) {
   const auto k = f_kub_coefficients(256.0, CoeffSource::exact);
   EXPECT_GT(cubic_paper_form(k, 0.5), 1000.0);
   EXPECT_EQ(f_kub(0.5, k), 0.0);
+}
+
+}  // namespace
+}  // namespace fcomb
+
+namespace fcomb {
+namespace {
+
+// The float32 F_COMB shader clamps its result only at 0 (shaders/include/fcomb/cubic.glsl). That is sound only if,
+// before the tail cut, both of its sides stay <= 1: check it over the whole domain and every source.
+TEST(Cubic, UnclampedShaderFormsStayInsideTheUnitRange) {
+  constexpr double kMargin = -1e-12;
+  auto check = [&](const CubicCoefficients& k, double u_from, const char* what) {
+    double lo = 2.0, hi = -1.0;
+    for (int i = 0; i < 4000; ++i) {
+      const double u = u_from + (k.u_tail - u_from) * i / 4000.0;
+      const double p = cubic_u_form(k, u);
+      lo = std::min(lo, p);
+      hi = std::max(hi, p);
+    }
+    EXPECT_GE(lo, kMargin) << what << " n=" << k.n;
+    EXPECT_LE(hi, 1.0 + 1e-9) << what << " n=" << k.n;  // b0 = 1 + O(1e-15) rounds to 1.0f
+  };
+  for (double n = 1.0; n <= 10000.0; n *= 1.01) {
+    check(f_kub_coefficients(n, CoeffSource::exact), 0.0, "F_KUB exact");
+    for (auto s : {CoeffSource::exact, CoeffSource::paper_closed_form, CoeffSource::paper_fit}) {
+      if (s == CoeffSource::paper_fit && (n < 5.0 || n > 256.0)) continue;
+      if (s != CoeffSource::exact && (n < 5.0 || n > 256.0)) continue;  // F_COMB's paper connect range
+      const auto p = f_comb_parameters(n, s);
+      check(p.kub2, p.u_connect, "F_COMB falloff");
+      for (int i = 0; i <= 100; ++i) {  // the epicenter side: F_KV, in (0, 1]
+        const double u = p.u_connect * i / 100.0, kv = (1.0 - u / n) * (1.0 - 0.786 * u);
+        ASSERT_LE(kv, 1.0);
+        ASSERT_GE(kv, kMargin) << n;
+      }
+    }
+  }
 }
 
 }  // namespace

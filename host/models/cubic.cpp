@@ -34,12 +34,14 @@ double first_minimum_u(const std::array<double, 4>& b, double n) {
   return best;
 }
 
-// The tail: the first minimum, or the first zero before it (2 < n < 3: the dip goes below 0), so that the cut
-// never jumps up from a negative value. p is decreasing on (0, u_min), so bisection finds the zero.
+// The tail: the first minimum if the cubic is still positive there; otherwise its first zero (2 < n < 3, where
+// the dip crosses 0, and n < 2, where the only zero is the (0, 0) node at u = n).
+
 double tail_u(const std::array<double, 4>& b, double n) {
   auto p = [&](double u) { return b[0] + u * (b[1] + u * (b[2] + u * b[3])); };
   const double u_min = first_minimum_u(b, n);
-  if (p(u_min) >= 0.0) return u_min;
+  if (u_min < n && p(u_min) > 0.0) return u_min;
+  // p is decreasing on (0, u_min) and p(u_min) <= 0 (or u_min = n, where p = 0): bisect for the first zero.
   double lo = 0.0, hi = u_min;
   for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);
@@ -113,7 +115,7 @@ double cubic_u_form(const CubicCoefficients& k, double u) {
 double cubic_lobe(const CubicCoefficients& k, double c) {
   c = clamp_cosine(c);
   const double u = lobe_u(c, k.n);
-  if (u > k.u_tail) return 0.0;
+  if (!(u < k.u_tail)) return 0.0;
   return std::clamp(cubic_u_form(k, u), 0.0, 1.0);
 }
 

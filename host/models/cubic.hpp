@@ -12,9 +12,9 @@ namespace fcomb {
 // cancel to ~1 near c = 1 (float32 Horner in c loses ~1e-2 there); the b_k stay O(1) for every n, and u is small
 // where the lobe is large, so this form keeps float32 near its rounding error. The host converts in double.
 //
-// Tail rule (the paper does not say how it limits the cubics): the cubic is used for u <= u_tail and is 0
-// beyond, where u_tail is the first critical point of p(u) after the peak (its first local minimum), or its first
-// zero if that comes earlier (only for 2 < n < 3), or n (c = 0) when p has neither in (0, n). Justification: c^n is monotone in c, so past its first minimum the cubic no longer
+// Tail rule (the paper does not say how it limits the cubics): the cubic is used for u < u_tail and is 0
+// from there on, where u_tail is the first critical point of p(u) after the peak (its first local minimum), or
+// its first zero if that comes earlier (only for 2 < n < 3), or n (c = 0) when p has neither in (0, n). Justification: c^n is monotone in c, so past its first minimum the cubic no longer
 // resembles the lobe (it rises again by orders of magnitude: F_KUB exceeds 1000 near c = 0.5 at n = 256); among
 // cut points on the monotone branch the minimum gives the smallest jump to 0, p(u_tail) <= G. Measured over
 // n in [1, 10000]: the jump reaches G where the minimum falls on the L node (n ~ 7 for F_KUB: 1/18; n ~ 11 for
@@ -37,7 +37,7 @@ struct CubicCoefficients {
 double cubic_paper_form(const CubicCoefficients& k, double c);
 // p in the stable u-form, unclamped.
 double cubic_u_form(const CubicCoefficients& k, double u);
-// The lobe model: c clamped to [0, 1], 0 past the tail, result clamped to [0, 1].
+// The lobe model: c clamped to [0, 1], 0 from the tail on, result clamped to [0, 1].
 double cubic_lobe(const CubicCoefficients& k, double c);
 
 }  // namespace fcomb

@@ -1,6 +1,6 @@
 #version 450
-// ALU-bound throughput kernel: each invocation evaluates the model ITERATIONS times on cosines that drift by a
-// runtime step (so nothing folds), accumulates, and writes one result.
+// ALU-bound throughput kernel: each invocation evaluates the model ITERATIONS times (a multiple of 4) on cosines
+// that drift by a runtime step (so nothing folds), accumulates, and writes one result.
 #extension GL_GOOGLE_include_directive : require
 #include "bench_models.glsl"
 
@@ -20,11 +20,16 @@ void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= params.count) return;
   FcombLobe lobe = lobes[0];
-  float c = cosines[i];
-  float acc = 0.0;
-  for (int k = 0; k < ITERATIONS; ++k) {
-    acc += fcomb_bench_model(FCOMB_MODEL, c, lobe);
+  // Four independent chains per iteration: the loop's own cost (counter, branch) is shared by four
+  // evaluations and the ALUs see independent work, as in a real shader with several lights or pixels in flight.
+  vec4 c = cosines[i] - params.step * vec4(0.0, 0.25, 0.5, 0.75);
+  vec4 acc = vec4(0.0);
+  for (int k = 0; k < ITERATIONS / 4; ++k) {
+    acc.x += fcomb_bench_model(FCOMB_MODEL, c.x, lobe);
+    acc.y += fcomb_bench_model(FCOMB_MODEL, c.y, lobe);
+    acc.z += fcomb_bench_model(FCOMB_MODEL, c.z, lobe);
+    acc.w += fcomb_bench_model(FCOMB_MODEL, c.w, lobe);
     c -= params.step;
   }
-  results[i] = acc;
+  results[i] = (acc.x + acc.y) + (acc.z + acc.w);
 }

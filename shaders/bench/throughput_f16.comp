@@ -31,11 +31,15 @@ void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= params.count) return;
   FcombLobe16 lobe = fcomb_lobe16(lobes[0]);
-  float c = cosines[i];
-  float16_t acc = float16_t(0.0);
-  for (int k = 0; k < ITERATIONS; ++k) {
-    acc += evaluate(float16_t(1.0 - c), lobe);
+  vec4 c = cosines[i] - params.step * vec4(0.0, 0.25, 0.5, 0.75);
+  f16vec4 acc = f16vec4(0.0);
+  for (int k = 0; k < ITERATIONS / 4; ++k) {
+    f16vec4 t = f16vec4(1.0 - c);
+    acc.x += evaluate(t.x, lobe);
+    acc.y += evaluate(t.y, lobe);
+    acc.z += evaluate(t.z, lobe);
+    acc.w += evaluate(t.w, lobe);
     c -= params.step;
   }
-  results[i] = float(acc);
+  results[i] = float((acc.x + acc.y) + (acc.z + acc.w));
 }

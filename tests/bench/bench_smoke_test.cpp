@@ -61,12 +61,9 @@ TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
     const ModelInstance ref = k.kernel.name == "f_comb_fit" ? ModelInstance(Model::f_comb, 80.0, CoeffSource::paper_fit)
                                                             : ModelInstance(m, 80.0);
     double expected = 0.0;
+    // Four chains per invocation, offset by quarter steps (shaders/bench/throughput.comp), one pass of 4.
     for (float c0 : cosines) {
-      float c = c0;
-      for (int it = 0; it < 4; ++it) {
-        expected += ref(c);
-        c -= step;
-      }
+      for (int chain = 0; chain < 4; ++chain) expected += ref(c0 - step * (0.25f * static_cast<float>(chain)));
     }
     const double tol = k.kernel.fp16 ? 5e-3 : 1e-4;
     EXPECT_NEAR(k.checksum / expected, 1.0, tol) << k.kernel.name;

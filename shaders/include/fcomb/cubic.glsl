@@ -2,15 +2,19 @@
 #define FCOMB_CUBIC_GLSL
 #include "lobe.glsl"
 
-// The cubic lobe in its stable form p(u) = b0 + u (b1 + u (b2 + u b3)), 0 past the tail u_tail, clamped to
-// [0, 1]. The paper's c-form A c^3 + B c^2 + C c has coefficients ~1e5 at n = 1000 that cancel to ~1 near c = 1
-// (float32 Horner in c loses ~1e-2 there); the b_k are O(1) for every n and u is small where the lobe is large.
+// The cubic lobe in its stable form p(u) = b0 + u (b1 + u (b2 + u b3)), 0 from the tail u_tail on.
+// The paper's c-form A c^3 + B c^2 + C c has coefficients ~1e5 at n = 1000 that cancel to ~1 near c = 1
+// (float32 Horner in c loses 0.03 there); the b_k are O(1) for every n and u is small where the lobe is large.
+// The max guards rounding where the tail is a zero of p (2 < n < 3) or a minimum barely above 0 (n ~ 3). No
+// clamp at 1: p <= b0 (the cubic decreases from its peak) and F_COMB's sides stay <= 1 (tests/cubic_test.cpp);
+// F_KUB and F_KUB2, whose b0 can exceed 1 by a hair or (F_KUB2, n < 1.5) by 5e-4, apply min(p, 1) themselves.
+// NaN u gives 0.
 // Error vs the double formula (float32): <= 1.2e-6 absolute for n in [1, 10000] (Horner: 6 roundings on terms
 // summing to <= 5, plus b_k and u rounding; measured by `fcomb conform`). Cost: 3 mad (or 3 mul + 3 add),
-// 1 cmp, 1 select, 1 clamp.
+// 1 max, 1 cmp, 1 select.
 float fcomb_cubic_lobe(float u, vec4 b, float u_tail) {
   float p = b.x + u * (b.y + u * (b.z + u * b.w));
-  return u <= u_tail ? clamp(p, 0.0, 1.0) : 0.0;
+  return u < u_tail ? max(p, 0.0) : 0.0;
 }
 
 #endif  // FCOMB_CUBIC_GLSL

@@ -30,10 +30,11 @@ float16_t fcomb_clamp_t_f16(float16_t t) {
   return t < float16_t(1.0) ? max(t, float16_t(0.0)) : float16_t(1.0);
 }
 
+// Unlike the float32 path this one clamps: float16 rounding (~2e-3) exceeds the tail rule's positive margin.
 // Cost: 3 mad, 1 cmp, 1 select, 1 clamp (float16).
 float16_t fcomb_cubic_lobe_f16(float16_t u, f16vec4 b, float16_t u_tail) {
   float16_t p = b.x + u * (b.y + u * (b.z + u * b.w));
-  return u <= u_tail ? clamp(p, float16_t(0.0), float16_t(1.0)) : float16_t(0.0);
+  return u < u_tail ? clamp(p, float16_t(0.0), float16_t(1.0)) : float16_t(0.0);
 }
 
 // F_KV = c (1 - 0.786 u), c = 1 - t, u = n t. Cost: 2 add, 3 mul, 1 max (+ t clamp).

@@ -23,7 +23,7 @@
 //   epicenter = F_COMB's F_KV part written as a cubic in u, exactly: c (1 - 0.786 u) with c = 1 - u/n is
 //           1 - (0.786 + 1/n) u + (0.786/n) u^2, so (1, -(0.786 + 1/n), 0.786/n, 0). Lets F_COMB select
 //           coefficients instead of branching between two polynomials.
-//   shape = (n, u_tail, u_connect, 0): shininess, the cubic's cut (0 for u > u_tail), F_COMB's junction
+//   shape = (n, u_tail, u_connect, 0): shininess, the cubic's cut (0 for u >= u_tail), F_COMB's junction
 //           (F_KV for u <= u_connect).
 struct FcombLobe {
   vec4 cubic;
@@ -41,6 +41,14 @@ float fcomb_clamp_cosine(float c) {
 // Written as n * (1 - c), never n - n c, which cancels near c = 1. Cost: 1 add, 1 mul.
 float fcomb_lobe_u(float c, float n) {
   return n * (1.0 - c);
+}
+
+// u = n (1 - c) straight from an unclamped c, for the cubic models: c > 1 (unnormalised vectors) gives u = 0, the
+// peak; c <= 0 gives u >= n, which is past every cubic's tail (u_tail < n), so 0; NaN stays NaN and fails every
+// later comparison, so 0 too. Cheaper than clamping c first. Cost: 1 add, 1 mul, 1 cmp, 1 select.
+float fcomb_lobe_u_from_cosine(float c, float n) {
+  float u = n * (1.0 - c);
+  return u < 0.0 ? 0.0 : u;
 }
 
 #endif  // FCOMB_LOBE_GLSL

@@ -12,7 +12,7 @@
 // of powers of two spanning fewer than 24 bits, so every combination is exact in float32 (folded or not) and
 // the n^2 terms that cancel in A2 + B2 + C2 cancel exactly.
 // Error vs the double formula: <= 2e-6 absolute (measured by `fcomb conform`). Cost: ~14 mad for the
-// coefficients, 1 sqrt + 1 div (tail: first minimum of the cubic), 1 sin (junction), then as fcomb_f_comb.
+// coefficients, 1 sqrt + 1 div (tail: first minimum of the cubic), 4 mad (junction), then as fcomb_f_comb.
 
 // A2 = a2 n^2 + a1 n + a0; B2 = b3 n^3 + b2 n^2 + b1 n + b0 (two pieces); C2 = c2 n^2 + c1 n + c0.
 const float FCOMB_FIT_A2_2 = 1.0 / 16.0 + 1.0 / 64.0 + 1.0 / 1024.0 + 1.0 / 2048.0 + 1.0 / 65536.0;
@@ -72,14 +72,15 @@ float fcomb_f_comb_fit(float c, float n) {
   // in the cancellation-free form -P1 / (P2 + sqrt(P2^2 - 3 P1 P3)); no minimum (negative discriminant): none.
   float disc = k.z * k.z - 3.0 * k.y * k.w;
   float t_tail = disc >= 0.0 ? -k.y / (k.z + sqrt(max(disc, 0.0))) : 1.0;
-  float half_angle = 0.5 * fcomb_fit_connect_angle(n);
-  float s = sin(half_angle);
-  float t_connect = 2.0 * s * s;
+  // 1 - cos(theta) = theta^2/2 (1 - theta^2/12 (1 - theta^2/30)), exact to 3e-9 relative for theta <= 0.35 (the
+  // largest connect angle, at n = 5): no transcendental, and no Vulkan sin() error (2^-11 absolute) on the junction.
+  float theta = fcomb_fit_connect_angle(n), th2 = theta * theta;
+  float t_connect = 0.5 * th2 * (1.0 - th2 / 12.0 * (1.0 - th2 / 30.0));
   // F_KV in t: (1 - t)(1 - 0.786 n t) = 1 - (1 + 0.786 n) t + 0.786 n t^2.
   float kv = FCOMB_F_KV_SLOPE * n;
   vec4 q = t <= t_connect ? vec4(1.0, -(1.0 + kv), kv, 0.0) : k;
   float p = q.x + t * (q.y + t * (q.z + t * q.w));
-  return t <= t_tail ? clamp(p, 0.0, 1.0) : 0.0;
+  return t < t_tail ? clamp(p, 0.0, 1.0) : 0.0;
 }
 
 #endif  // FCOMB_PAPER_FITS_GLSL
