@@ -5,7 +5,7 @@
 namespace fcomb::bench {
 namespace {
 
-constexpr int kEmpty = 100, kFcombBranch = 101, kFcombBoth = 102;  // shaders/bench/bench_models.glsl
+constexpr int kEmpty = 100, kFcombBranch = 101, kFcombBoth = 102, kFcombBothU = 103;  // shaders/bench/bench_models.glsl
 
 }  // namespace
 
@@ -21,7 +21,8 @@ std::vector<Kernel> all_kernels(bool with_fp16) {
       {"f_kub2", glsl_model_id(Model::f_kub2), false, Model::f_kub2, ""},
       {"f_comb", glsl_model_id(Model::f_comb), false, Model::f_comb, "coefficient select, one Horner (the library's form)"},
       {"f_comb_branch", kFcombBranch, false, Model::f_comb, "if epicenter F_KV else F_KUB2 (the paper's form)"},
-      {"f_comb_both", kFcombBoth, false, Model::f_comb, "both sides evaluated, result selected"},
+      {"f_comb_both", kFcombBoth, false, Model::f_comb, "both sides evaluated (F_KV in c), result selected"},
+      {"f_comb_both_u", kFcombBothU, false, Model::f_comb, "both sides evaluated in u, result selected"},
       {"f_comb_fit", gpu::kGlslModelFcombFit, false, Model::f_comb, "coefficients from n in the shader"},
   };
   if (with_fp16) {

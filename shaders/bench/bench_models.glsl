@@ -8,12 +8,14 @@
 #define FCOMB_BENCH_EMPTY 100
 #define FCOMB_BENCH_F_COMB_BRANCH 101
 #define FCOMB_BENCH_F_COMB_BOTH 102
+#define FCOMB_BENCH_F_COMB_BOTH_U 103
 
 float fcomb_bench_model(int model, float c, FcombLobe lobe) {
   switch (model) {
     case FCOMB_BENCH_EMPTY: return c;  // keeps the loop's dependency chain, costs nothing else
     case FCOMB_BENCH_F_COMB_BRANCH: return fcomb_f_comb_branch(c, lobe);
     case FCOMB_BENCH_F_COMB_BOTH: return fcomb_f_comb_both(c, lobe);
+    case FCOMB_BENCH_F_COMB_BOTH_U: return fcomb_f_comb_both_u(c, lobe);
   }
   return fcomb_specular(model, c, lobe);
 }

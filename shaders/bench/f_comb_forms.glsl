@@ -25,4 +25,13 @@ float fcomb_f_comb_both(float c, FcombLobe lobe) {
   return u <= lobe.shape.z ? kv : cubic;
 }
 
+// Both sides evaluated in u (F_KV as its exact quadratic in u, FcombLobe.epicenter), the result selected: no
+// cosine clamp needed, one select instead of four.
+float fcomb_f_comb_both_u(float c, FcombLobe lobe) {
+  float u = fcomb_lobe_u_from_cosine(c, lobe.shape.x);
+  float head = lobe.epicenter.x + u * (lobe.epicenter.y + u * lobe.epicenter.z);
+  float tail = fcomb_cubic_lobe(u, lobe.cubic, lobe.shape.y);
+  return u <= lobe.shape.z ? head : tail;
+}
+
 #endif  // FCOMB_BENCH_F_COMB_FORMS_GLSL

@@ -1,0 +1,280 @@
+#!/usr/bin/env python3
+"""Write fcomb's speed-against-error report from `fcomb analyze`, `fcomb conform` and `fcomb bench` output.
+
+Usage:
+    report.py REPORT_DIR
+
+REPORT_DIR/data/ must hold conform.json and bench.json (and analyze/analyze.json). Writes REPORT_DIR/README.md (the
+report page), REPORT_DIR/report.json (the joined table), pareto_<band>.png per n band and scaling_compute.png
+(scaling_render.png too when the benchmark has render timings). Each file goes to a temporary name first and is
+renamed into place. Exit status: 0 success, 2 bad usage or bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+PROG = "report"
+# The error of these benchmark kernels is that of another variant: same function, other formulation.
+SAME_FUNCTION = {"f_comb_branch": "f_comb", "f_comb_both": "f_comb", "f_comb_both_u": "f_comb"}
+LABEL = {
+    "blinn_phong": "pow (exact)", "schlick": "Schlick", "spherical_gaussian": "sph. Gaussian", "f_kv": "F_KV",
+    "f_kub": "F_KUB", "f_kub2": "F_KUB2", "f_comb": "F_COMB", "f_comb_branch": "F_COMB (branch)",
+    "f_comb_both": "F_COMB (both sides)", "f_comb_both_u": "F_COMB (both sides, u)", "f_comb_fit": "F_COMB (fits in shader)", "f_kv_f16": "F_KV fp16",
+    "f_kub_f16": "F_KUB fp16", "f_kub2_f16": "F_KUB2 fp16", "f_comb_f16": "F_COMB fp16",
+}
+
+
+class InputError(Exception):
+    pass
+
+
+def load(path: str):
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    except FileNotFoundError:
+        raise InputError(f"missing {path}")
+    except (OSError, json.JSONDecodeError) as e:
+        raise InputError(f"cannot read {path}: {e}")
+
+
+def atomic_write(path: str, write) -> None:
+    d = os.path.dirname(path) or "."
+    fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp-", suffix=os.path.splitext(path)[1])
+    os.close(fd)
+    try:
+        write(tmp)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
+
+
+def pareto_front(points):
+    """Names of the points no other point beats on both cost and error."""
+    front = []
+    for name, cost, err in points:
+        dominated = any(c <= cost and e <= err and (c < cost or e < err) for n2, c, e in points if n2 != name)
+        if not dominated:
+            front.append(name)
+    return front
+
+
+def join(conform, bench):
+    errors = {v["name"]: v for v in conform.get("variants", [])}
+    throughput = {t["distribution"]: t for t in bench.get("throughput", [])}
+    if "coherent" not in throughput:
+        raise InputError("bench.json has no coherent-input throughput run")
+    divergent = throughput.get("divergent", {"kernels": []})
+    div_ratio = {k["name"]: k["ratio_to_pow"]["median"] for k in divergent["kernels"]}
+    fragment = {k["name"]: k for k in bench.get("fragment", [])}
+    rows = []
+    for k in throughput["coherent"]["kernels"]:
+        name = k["name"]
+        if name == "empty":
+            continue
+        err = errors.get(SAME_FUNCTION.get(name, name))
+        if err is None:
+            continue
+        rows.append({
+            "name": name,
+            "ratio_to_pow": k["ratio_to_pow"]["median"],
+            "ratio_iqr": [k["ratio_to_pow"]["p25"], k["ratio_to_pow"]["p75"]],
+            "ratio_to_pow_divergent": div_ratio.get(name),
+            "fragment_ratio_to_pow": fragment.get(name, {}).get("ratio_to_pow", {}).get("median"),
+            "evaluations_per_second": k["evaluations_per_second"],
+            "conformance": "pass" if err.get("passed") else "FAIL",
+            "max_abs_vs_formula": err.get("max_abs_vs_reference"),
+            "bands": err.get("approximation_error", []),
+        })
+    if not rows:
+        raise InputError("no benchmark kernel matches a conformance variant")
+    return rows
+
+
+def fmt(v, spec="{:.3f}"):
+    return "n/a" if v is None else spec.format(v)
+
+
+def band_names(rows):
+    names = []
+    for r in rows:
+        for b in r["bands"]:
+            if b["band"] not in names:
+                names.append(b["band"])
+    return names
+
+
+def band_error(row, band):
+    for b in row["bands"]:
+        if b["band"] == band:
+            return b
+    return None
+
+
+def plot_pareto(rows, band, path):
+    pts = []
+    for r in rows:
+        b = band_error(r, band)
+        if b is not None:
+            pts.append((r["name"], r["ratio_to_pow"], max(b["max_abs"], 1e-7)))
+    front = set(pareto_front(pts))
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    for i, (name, cost, err) in enumerate(sorted(pts, key=lambda p: (p[2], p[1]))):
+        on = name in front
+        ax.scatter(cost, err, s=70 if on else 35, color="tab:red" if on else "tab:gray", zorder=3,
+                   edgecolor="black" if on else "none")
+        # Alternate label sides so models with nearly equal error stay readable.
+        ax.annotate(LABEL.get(name, name), (cost, err), textcoords="offset points",
+                    xytext=(6, 4) if i % 2 == 0 else (6, -10), fontsize=8)
+    fr = sorted((p for p in pts if p[0] in front), key=lambda p: p[1])
+    ax.plot([p[1] for p in fr], [p[2] for p in fr], color="tab:red", lw=1, ls="--", label="Pareto front")
+    ax.set_yscale("log")
+    ax.set_xscale("log")
+    ax.set_xlabel("compute time relative to exact pow (median, same run; log)")
+    ax.set_ylabel("max |F - cos^n| on the GPU (log)")
+    ax.set_title(f"Speed against error, n in {band}")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="upper right")
+    fig.tight_layout()
+    atomic_write(path, lambda p: fig.savefig(p, dpi=150))
+    plt.close(fig)
+    return sorted(front)
+
+
+def plot_scaling(points, xkey, xlabel, title, path):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    by = {}
+    for p in points:
+        by.setdefault(p["kernel"], []).append(p)
+    for name, ps in by.items():
+        ps.sort(key=lambda p: p[xkey])
+        ax.plot([p[xkey] for p in ps], [p["time_ns"]["median"] * 1e-6 for p in ps], marker="o", label=LABEL.get(name, name))
+    ax.set_xscale("log", base=2)
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("median time (ms, log)")
+    ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    atomic_write(path, lambda p: fig.savefig(p, dpi=150))
+    plt.close(fig)
+
+
+def markdown(rows, fronts, conform, bench, analyze):
+    t = bench["throughput"][0]
+    lines = [
+        "# fcomb: speed against error",
+        "",
+        f"Device: **{bench.get('device')}** ({bench.get('driver')}). Generated by `fcomb report` from "
+        "`data/bench.json`, `data/conform.json` and `data/analyze/`.",
+        "",
+        "## How it was measured",
+        "",
+        f"- Compute cost: an ALU-bound kernel, {t['invocations']} invocations x {t['iterations']} evaluations, four "
+        "independent chains per invocation, inputs from a buffer drifting by a runtime step (nothing folds), one "
+        f"result written per invocation; timestamp queries around each dispatch; all kernels interleaved in one "
+        f"command buffer per repetition, order rotated; {t['warmup']} warm-up + {t['repetitions']} timed "
+        "repetitions. Ratios to pow are taken within each repetition, then the median. n = "
+        f"{t['shininess']:g}; inputs cover u in [0, 1.25 u_tail] (the whole highlight and some of the zero tail).",
+        "- *coherent*: neighbouring invocations get neighbouring u (like pixels); *divergent*: the same inputs shuffled.",
+        "- Error: from `fcomb conform`, on the values the GPU returned, against exact cos^n in double; max abs, max "
+        "relative in the epicenter (gamma <= connect(n)), RMS over the conformance grid's lobe samples.",
+        "",
+        "## Headline (coherent inputs, n = 80 for cost; error over n in [32, 100))",
+        "",
+        "| model | time / pow | max abs error | epicenter max rel | conformance |",
+        "|---|---|---|---|---|",
+    ]
+    for r in rows:
+        b = band_error(r, "[32, 100)")
+        lines.append(f"| {LABEL.get(r['name'], r['name'])} | {r['ratio_to_pow']:.3f} | "
+                     f"{fmt(b and b['max_abs'], '{:.4f}')} | {fmt(b and 100 * b['max_rel_epicenter'], '{:.2f} %')} | "
+                     f"{r['conformance']} |")
+    lines += ["", "## Cost against error per n band", ""]
+    for band in band_names(rows):
+        lines += [f"### n in {band}", "", f"![Pareto plot](pareto_{band_file(band)}.png)", "",
+                  "Pareto front: " + ", ".join(LABEL.get(n, n) for n in fronts[band]), "",
+                  "| model | time / pow (coherent) | IQR | divergent | max abs | epicenter max rel | RMS |",
+                  "|---|---|---|---|---|---|---|"]
+        for r in rows:
+            b = band_error(r, band)
+            if b is None:
+                continue
+            lines.append(f"| {LABEL.get(r['name'], r['name'])} | {r['ratio_to_pow']:.3f} | "
+                         f"{r['ratio_iqr'][0]:.3f}-{r['ratio_iqr'][1]:.3f} | {fmt(r['ratio_to_pow_divergent'])} | "
+                         f"{b['max_abs']:.4g} | {100 * b['max_rel_epicenter']:.2f} % | {b['rms']:.4g} |")
+        lines.append("")
+    lines += ["## Scaling", "", "![compute scaling](scaling_compute.png)", ""]
+    if bench.get("render_scaling"):
+        lines += ["![render scaling](scaling_render.png)", ""]
+    if bench.get("op_counts"):
+        lines += ["## Instructions per evaluation (optimised SPIR-V)", "",
+                  "| model | add/mul | fma | div | min/max/clamp | transcendental | compare | select | branch | total |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        for name, c in bench["op_counts"].items():
+            lines.append(f"| {LABEL.get(name, name)} | {c['add_mul']} | {c['fma']} | {c['div']} | {c['min_max_clamp']} | "
+                         f"{c['transcendental']} | {c['compare']} | {c['select']} | {c['branch']} | {c['total']} |")
+        lines.append("")
+    if analyze:
+        lines += ["## The paper's claims", "", "| figure | claim | paper | fcomb (exact) | paper fits | reproduced |",
+                  "|---|---|---|---|---|---|"]
+        for c in analyze.get("paper_claims", []):
+            lines.append(f"| {c['figure']} | {c['claim']} | {c['paper']:.4g} | {fmt(c['measured_exact'], '{:.4g}')} | "
+                         f"{fmt(c['measured_paper_fit'], '{:.4g}')} | {'yes' if c['reproduced'] else 'no'} |")
+        lines.append("")
+    return "\n".join(lines) + "\n"
+
+
+def band_file(band: str) -> str:
+    return band.strip("[]()").replace(", ", "-")
+
+
+def main(argv) -> int:
+    ap = argparse.ArgumentParser(prog=PROG, description=__doc__.splitlines()[0])
+    ap.add_argument("report_dir")
+    args = ap.parse_args(argv)
+    data = os.path.join(args.report_dir, "data")
+    try:
+        conform = load(os.path.join(data, "conform.json"))
+        bench = load(os.path.join(data, "bench.json"))
+        analyze_path = os.path.join(data, "analyze", "analyze.json")
+        analyze = load(analyze_path) if os.path.exists(analyze_path) else None
+        rows = join(conform, bench)
+    except InputError as e:
+        print(f"{PROG}: error: {e}", file=sys.stderr)
+        return 2
+    fronts = {}
+    for band in band_names(rows):
+        fronts[band] = plot_pareto(rows, band, os.path.join(args.report_dir, f"pareto_{band_file(band)}.png"))
+    if bench.get("scaling"):
+        plot_scaling(bench["scaling"], "evaluations", "evaluations per dispatch", "Compute time against work",
+                     os.path.join(args.report_dir, "scaling_compute.png"))
+    if bench.get("render_scaling"):
+        plot_scaling(bench["render_scaling"], "pixels", "pixels", "Render time against resolution",
+                     os.path.join(args.report_dir, "scaling_render.png"))
+    joined = {"device": bench.get("device"), "driver": bench.get("driver"), "models": rows, "pareto_fronts": fronts}
+    atomic_write(os.path.join(args.report_dir, "report.json"),
+                 lambda p: open(p, "w", encoding="utf-8").write(json.dumps(joined, indent=1) + "\n"))
+    atomic_write(os.path.join(args.report_dir, "README.md"),
+                 lambda p: open(p, "w", encoding="utf-8").write(markdown(rows, fronts, conform, bench, analyze)))
+    print(f"{PROG}: wrote {args.report_dir}/README.md, report.json and {len(fronts)} Pareto plots")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
