@@ -39,15 +39,57 @@ add_library(fcomb_conform STATIC
 target_include_directories(fcomb_conform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcomb_conform PUBLIC fcomb_analysis fcomb::vk fcomb_embedded_spirv)
 
+# fcomb_render: glTF loading, the headless Vulkan renderer and the image comparison tools (fcomb render / compare).
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# Debian's OpenImageIO package names /usr/include/opencv4 in its target without depending on OpenCV; drop the
+# non-existent folder so configuring does not fail on machines without libopencv-dev.
+foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
+  if(dirs)
+    list(FILTER dirs EXCLUDE REGEX "opencv")
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${dirs}")
+  endif()
+endforeach()
+find_package(glm CONFIG REQUIRED)
+add_library(fcomb_render STATIC
+  render/scene_loader.cpp
+  render/mesh_validation.cpp
+  render/normal_generation.cpp
+  render/shininess_mapping.cpp
+  render/shading_model.cpp
+  render/shading_plan.cpp
+  render/camera.cpp
+  render/lighting.cpp
+  render/render_targets.cpp
+  render/gpu_scene.cpp
+  render/renderer.cpp
+  render/image_output.cpp
+  render/frame_setup.cpp
+  render/render_report.cpp
+  render/bitmap_font.cpp
+  render/image_metrics.cpp
+  render/heatmap.cpp
+  render/contact_sheet.cpp
+)
+target_include_directories(fcomb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fcomb_render PUBLIC fcomb_models fcomb::vk fcomb_embedded_spirv glm::glm
+                      nlohmann_json::nlohmann_json PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
+# The CLI11 options render and compare share, kept out of fcomb_render so the library has no CLI dependency.
+add_library(fcomb_render_cli STATIC render/cli_options.cpp)
+target_link_libraries(fcomb_render_cli PUBLIC fcomb_render CLI11::CLI11)
+
 add_executable(fcomb
   cli/main.cpp
   cli/cmd_coeffs.cpp
   cli/cmd_analyze.cpp
   cli/cmd_conform.cpp
   cli/cmd_devices.cpp
+  cli/cmd_render.cpp
+  cli/cmd_compare.cpp
   cli/output_files.cpp
   cli/vulkan_session.cpp
 )
-target_link_libraries(fcomb PRIVATE fcomb_analysis fcomb_conform CLI11::CLI11)
+target_link_libraries(fcomb PRIVATE fcomb_analysis fcomb_conform fcomb_render_cli CLI11::CLI11)
 # The one executable lives at build/fcomb so the README's commands stay short.
 set_target_properties(fcomb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -20,6 +20,7 @@ add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test
 
 add_subdirectory(vk)
 add_subdirectory(conform)
+add_subdirectory(render)
 add_subdirectory(glsl)
 
 # `fcomb conform` end to end on lavapipe with validation: the command users run on their own driver.

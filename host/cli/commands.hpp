@@ -13,6 +13,8 @@ Command add_coeffs_command(CLI::App& app);
 Command add_analyze_command(CLI::App& app);
 Command add_conform_command(CLI::App& app);
 Command add_devices_command(CLI::App& app);
+Command add_render_command(CLI::App& app);
+Command add_compare_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 
 }  // namespace fcomb::cli

@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   add(add_analyze_command);
   add(add_conform_command);
   add(add_devices_command);
+  add(add_render_command);
+  add(add_compare_command);
   add(add_bench_command);
 
   try {

@@ -8,10 +8,13 @@ add_library(fcomb_vk STATIC
   src/commands.cpp
   src/device.cpp
   src/error.cpp
+  src/graphics_pipeline.cpp
+  src/image.cpp
   src/instance.cpp
   src/physical_device.cpp
   src/pipeline.cpp
   src/queries.cpp
+  src/render_pass.cpp
   src/shader.cpp
 )
 add_library(fcomb::vk ALIAS fcomb_vk)

@@ -5,6 +5,8 @@ fcomb_add_spirv(fcomb_vk_test_shaders FCOMB_VK_TEST_SPV
   shaders/scale.comp
   shaders/fp16_arith.comp
   shaders/fp16_storage.comp
+  shaders/flat.vert
+  shaders/flat.frag
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
 )
 
@@ -12,6 +14,7 @@ add_executable(fcomb_vk_tests
   test_compute.cpp
   test_devices.cpp
   test_fp16.cpp
+  test_graphics.cpp
   test_spirv.cpp
   test_timestamps.cpp
   test_validation.cpp

@@ -1,4 +1,5 @@
-// Umbrella header for the fcomb Vulkan layer (instance, device, buffers, pipelines, commands, queries).
+// Umbrella header for the fcomb Vulkan layer (instance, device, buffers, images, compute and graphics pipelines,
+// render passes, commands, queries).
 // Include the individual headers in library code; this one is for tools and tests.
 #pragma once
 
@@ -6,9 +7,12 @@
 #include "fcomb/vk/commands.hpp"
 #include "fcomb/vk/device.hpp"
 #include "fcomb/vk/error.hpp"
+#include "fcomb/vk/graphics_pipeline.hpp"
 #include "fcomb/vk/handle.hpp"
+#include "fcomb/vk/image.hpp"
 #include "fcomb/vk/instance.hpp"
 #include "fcomb/vk/physical_device.hpp"
 #include "fcomb/vk/pipeline.hpp"
 #include "fcomb/vk/queries.hpp"
+#include "fcomb/vk/render_pass.hpp"
 #include "fcomb/vk/shader.hpp"

@@ -1,0 +1,149 @@
+// `fcomb render`: one glTF scene, one image (PNG 8-bit sRGB or EXR float linear), shaded with one fcomb specular
+// model per material through a Vulkan graphics pipeline specialised for that model.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/output_files.hpp"
+#include "cli/vulkan_session.hpp"
+#include "render/cli_options.hpp"
+#include "render/image_output.hpp"
+#include "render/input_error.hpp"
+#include "render/render_report.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_loader.hpp"
+#include "render/shading_plan.hpp"
+
+namespace fcomb::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+struct RenderCliOptions {
+  render::CommonCliOptions common;
+  std::string out;
+  std::string model = "f_comb";
+  CLI::Option* model_opt = nullptr;
+};
+
+int run(const RenderCliOptions& o) {
+  const render::CommonCliOptions& c = o.common;
+  const auto total_start = Clock::now();
+  render::image_format_for(o.out);  // a bad extension fails before any work
+  const auto model = render::parse_shading_model(o.model);
+  if (!model) {
+    throw render::InputError(
+        fmt::format("--model must be one of {}, not '{}'", render::shading_model_names(), o.model));
+  }
+  const render::FrameOptions frame_options = render::frame_options(c);
+
+  auto t = Clock::now();
+  const render::Scene scene = render::load_scene(c.scene);
+  const double load_ms = ms_since(t);
+  for (const std::string& w : scene.warnings) std::fprintf(stderr, "fcomb render: warning: %s\n", w.c_str());
+
+  render::ShadingOptions shading;
+  shading.default_model = *model;
+  shading.force_model = o.model_opt->count() > 0;
+  shading.source = render::coeff_source(c);
+  shading.shininess = render::shininess_override(c);
+  shading.normalize = c.normalize;
+  t = Clock::now();
+  const render::ShadingPlan plan = render::plan_shading(scene, shading);
+  const double coefficients_ms = ms_since(t);
+  if (c.verbose) std::fputs(render::describe_plan(scene, plan).c_str(), stderr);
+
+  t = Clock::now();
+  VulkanSession session = open_session(c.device, c.validation);
+  const vk::Device& device = *session.device;
+  if (!device.queue_has_graphics()) {
+    throw DeviceSetupError(fmt::format("device '{}' has no graphics queue", device.info().name));
+  }
+  render::check_image_size(device, c.width, c.height);
+  const render::TargetFormats formats = render::choose_formats(device);
+  const VkSampleCountFlagBits samples = render::choose_samples(device, formats, render::requested_samples(c));
+  render::check_target_memory(device, formats, c.width, c.height, samples);
+  const double session_ms = ms_since(t);
+  if (c.verbose) std::fprintf(stderr, "device: %s, %ux%u, %ux MSAA\n", device.info().name.c_str(), c.width, c.height,
+                              static_cast<uint32_t>(samples));
+
+  const render::PreparedFrame frame = render::prepare_frame(scene, frame_options);
+  t = Clock::now();
+  render::Renderer renderer(device, scene, c.width, c.height, samples);
+  const double upload_ms = ms_since(t);
+  const render::RenderOutput result = renderer.render(frame.settings, plan);
+  device.wait_idle();
+
+  if (const std::size_t bad = result.image.non_finite_count(); bad > 0) {
+    std::fprintf(stderr, "fcomb: error: the render has %zu non-finite values; %s not written\n", bad, o.out.c_str());
+    return kExitCheckFailed;
+  }
+  t = Clock::now();
+  render::write_image(o.out, result.image);
+  const double write_ms = ms_since(t);
+  const std::size_t messages = session.validation_messages();
+
+  if (!c.json_path.empty()) {
+    nlohmann::json j;
+    j["scene"] = render::scene_json(scene);
+    j["scene"]["path"] = c.scene;
+    j["output"] = o.out;
+    j["device"] = render::device_json(device);
+    j["frame"] = render::frame_json(frame, c.width, c.height, samples);
+    j["source"] = c.source;
+    j["normalize"] = c.normalize;
+    j["shading"] = render::plan_json(scene, plan);
+    j["timings_ms"] = {{"load", load_ms},
+                       {"coefficients", coefficients_ms},
+                       {"vulkan_setup", session_ms},
+                       {"upload", upload_ms},
+                       {"pipelines", result.timings.pipelines_ms},
+                       {"render_gpu", result.timings.gpu_ms < 0 ? nlohmann::json(nullptr)
+                                                                : nlohmann::json(result.timings.gpu_ms)},
+                       {"render_submit_readback", result.timings.submit_ms},
+                       {"write", write_ms},
+                       {"total", ms_since(total_start)}};
+    j["validation"] = c.validation;
+    j["validation_messages"] = messages;
+    write_file_atomically(c.json_path, j.dump(2) + "\n");
+  }
+  std::fprintf(stderr, "fcomb render: %s -> %s (%ux%u, %ux MSAA, %zu pipeline%s, %.1f ms render)\n", c.scene.c_str(),
+               o.out.c_str(), c.width, c.height, static_cast<uint32_t>(samples), plan.pipelines.size(),
+               plan.pipelines.size() == 1 ? "" : "s", result.timings.submit_ms);
+  if (messages > 0) {
+    std::fprintf(stderr, "fcomb: error: %zu Vulkan validation messages\n", messages);
+    return kExitCheckFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& app) {
+  auto o = std::make_shared<RenderCliOptions>();
+  CLI::App* sub = app.add_subcommand("render", "render a glTF scene offscreen with one fcomb specular model");
+  render::add_common_options(*sub, o->common);
+  sub->add_option("--out", o->out, "output image: .png (8-bit sRGB) or .exr (float linear)")->required();
+  o->model_opt = sub->add_option("--model", o->model,
+                                 "specular model for every material (default f_comb, or extras.fcomb.model per "
+                                 "material): " + render::shading_model_names());
+  return [o] {
+    try {
+      return run(*o);
+    } catch (const render::InputError& e) {
+      std::fprintf(stderr, "fcomb: error: %s\n", e.what());
+      return kExitBadInput;
+    } catch (const render::ImageWriteError& e) {
+      std::fprintf(stderr, "fcomb: error: %s\n", e.what());
+      return kExitBadInput;
+    }
+  };
+}
+
+}  // namespace fcomb::cli

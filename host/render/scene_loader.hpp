@@ -1,0 +1,18 @@
+// glTF 2.0 (.gltf with external or embedded buffers, or binary .glb) to a validated render::Scene.
+#pragma once
+
+#include <filesystem>
+
+#include "render/scene.hpp"
+
+namespace fcomb::render {
+
+// Loads the default scene (else scene 0, else every root node) with its node hierarchy, triangle primitives,
+// materials (baseColorFactor, roughnessFactor, extras.fcomb.{shininess,model}), KHR_lights_punctual lights and the
+// first perspective camera. Binary or text is decided by the file's magic bytes, not its extension. Textures are
+// not used (images are skipped without decoding). Throws InputError, one line, for a missing or unreadable file,
+// tinygltf's parse errors, non-triangle primitives, a missing POSITION, accessors out of range, indices past the
+// vertex count, non-finite positions or transforms, node cycles, or a scene with nothing to draw.
+Scene load_scene(const std::filesystem::path& path);
+
+}  // namespace fcomb::render

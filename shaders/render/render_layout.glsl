@@ -1,0 +1,53 @@
+// The renderer's descriptor and push-constant layout. Mirrored by host/render/gpu_layout.hpp (static_asserted
+// offsets); vec4/mat4 members only, so std140 and std430 agree.
+#ifndef FCOMB_RENDER_LAYOUT_GLSL
+#define FCOMB_RENDER_LAYOUT_GLSL
+
+#include "fcomb/lobe.glsl"
+
+#define RENDER_MAX_LIGHTS 16
+#define RENDER_LIGHT_DIRECTIONAL 0
+#define RENDER_LIGHT_POINT 1
+#define RENDER_LIGHT_SPOT 2
+
+struct RenderLight {
+  vec4 position;   // xyz world position; w = type
+  vec4 direction;  // towards the light (directional) / cone axis, travel direction (spot)
+  vec4 radiance;   // rgb colour * intensity; w = range (0: unlimited)
+  vec4 cone;       // spot: x = cos(outer), y = 1 / (cos(inner) - cos(outer))
+};
+
+layout(std140, set = 0, binding = 0) uniform Frame {
+  mat4 view_proj;
+  vec4 eye;
+  vec4 ambient;
+  uvec4 counts;
+  RenderLight lights[RENDER_MAX_LIGHTS];
+} frame;
+
+struct RenderMaterial {
+  vec4 base_color;  // rgb; a = specular scale
+  FcombLobe lobe;
+};
+
+layout(std430, set = 0, binding = 1) readonly buffer Materials {
+  RenderMaterial materials[];
+};
+
+struct RenderDraw {
+  mat4 world;
+  mat4 normal;  // columns 0..2: inverse-transpose of world's 3x3
+};
+
+layout(std430, set = 0, binding = 2) readonly buffer Draws {
+  RenderDraw draws[];
+};
+
+layout(push_constant) uniform Push {
+  uint draw;
+  uint material;
+  float facing;
+  uint pad;
+} pc;
+
+#endif  // FCOMB_RENDER_LAYOUT_GLSL

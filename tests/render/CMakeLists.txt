@@ -1,0 +1,27 @@
+# fcomb render / compare on lavapipe with validation on: CPU-shaded sphere reference, every model, determinism,
+# malformed input, the compare outputs.
+include(GoogleTest)
+
+add_library(fcomb_render_test_scenes STATIC test_scenes.cpp)
+target_link_libraries(fcomb_render_test_scenes PUBLIC nlohmann_json::nlohmann_json)
+
+add_executable(fcomb_make_test_scenes make_test_scenes.cpp)
+target_link_libraries(fcomb_make_test_scenes PRIVATE fcomb_render_test_scenes)
+
+add_executable(fcomb_render_tests
+  sphere_reference_test.cpp
+  models_render_test.cpp
+  scene_loader_test.cpp
+  image_tools_test.cpp
+)
+target_link_libraries(fcomb_render_tests PRIVATE fcomb_render fcomb_render_test_scenes GTest::gtest_main)
+gtest_discover_tests(fcomb_render_tests
+  TEST_PREFIX "render."
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300
+)
+
+# The render and compare commands end to end: exit codes, one-line errors, determinism, compare outputs.
+add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:fcomb>
+                                 $<TARGET_FILE:fcomb_make_test_scenes> ${PROJECT_SOURCE_DIR}/assets)
+set_tests_properties(render_cli PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300)
