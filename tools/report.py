@@ -80,7 +80,7 @@ def join(conform, bench):
         raise InputError("bench.json has no coherent-input throughput run")
     divergent = throughput.get("divergent", {"kernels": []})
     div_ratio = {k["name"]: k["ratio_to_pow"]["median"] for k in divergent["kernels"]}
-    fragment = {k["name"]: k for k in bench.get("fragment", [])}
+    fragment = {(k["scene"], k["name"]): k for k in bench.get("fragment", [])}
     rows = []
     for k in throughput["coherent"]["kernels"]:
         name = k["name"]
@@ -94,7 +94,8 @@ def join(conform, bench):
             "ratio_to_pow": k["ratio_to_pow"]["median"],
             "ratio_iqr": [k["ratio_to_pow"]["p25"], k["ratio_to_pow"]["p75"]],
             "ratio_to_pow_divergent": div_ratio.get(name),
-            "fragment_ratio_to_pow": fragment.get(name, {}).get("ratio_to_pow", {}).get("median"),
+            "fragment_fullscreen_ratio_to_pow": fragment.get(("fullscreen", name), {}).get("ratio_to_pow", {}).get("median"),
+            "fragment_teapot_ratio_to_pow": fragment.get(("teapot", name), {}).get("ratio_to_pow", {}).get("median"),
             "evaluations_per_second": k["evaluations_per_second"],
             "conformance": "pass" if err.get("passed") else "FAIL",
             "max_abs_vs_formula": err.get("max_abs_vs_reference"),
@@ -192,17 +193,22 @@ def markdown(rows, fronts, conform, bench, analyze):
         "repetitions. Ratios to pow are taken within each repetition, then the median. n = "
         f"{t['shininess']:g}; inputs cover u in [0, 1.25 u_tail] (the whole highlight and some of the zero tail).",
         "- *coherent*: neighbouring invocations get neighbouring u (like pixels); *divergent*: the same inputs shuffled.",
+        "- Fragment cost: the project's renderer, one sample per pixel, GPU time by timestamp queries around the render "
+        "pass, models interleaved per repetition: a full-screen pass (the camera inside a sphere's silhouette, so every "
+        "pixel is shaded once, like a G-buffer lighting pass) and the Teapot.",
         "- Error: from `fcomb conform`, on the values the GPU returned, against exact cos^n in double; max abs, max "
         "relative in the epicenter (gamma <= connect(n)), RMS over the conformance grid's lobe samples.",
         "",
         "## Headline (coherent inputs, n = 80 for cost; error over n in [32, 100))",
         "",
-        "| model | time / pow | max abs error | epicenter max rel | conformance |",
-        "|---|---|---|---|---|",
+        "| model | compute time / pow | full-screen pass / pow | Teapot render / pow | max abs error | "
+        "epicenter max rel | conformance |",
+        "|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         b = band_error(r, "[32, 100)")
         lines.append(f"| {LABEL.get(r['name'], r['name'])} | {r['ratio_to_pow']:.3f} | "
+                     f"{fmt(r['fragment_fullscreen_ratio_to_pow'])} | {fmt(r['fragment_teapot_ratio_to_pow'])} | "
                      f"{fmt(b and b['max_abs'], '{:.4f}')} | {fmt(b and 100 * b['max_rel_epicenter'], '{:.2f} %')} | "
                      f"{r['conformance']} |")
     lines += ["", "## Cost against error per n band", ""]

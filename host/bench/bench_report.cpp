@@ -58,6 +58,16 @@ std::string scaling_table(const BenchReport& r) {
   return s;
 }
 
+std::string fragment_table(const std::vector<FragmentResult>& rows) {
+  std::string s = "| scene | model | size | GPU time (ms, median) | IQR | time / pow (median [IQR]) |\n|---|---|---|---|---|---|\n";
+  for (const auto& f : rows) {
+    s += fmt::format("| {} | {} | {}x{} | {:.3f} | {:.3f}-{:.3f} | {:.3f} [{:.3f}, {:.3f}] |\n", f.scene, f.model, f.width,
+                     f.height, f.gpu_ms.median, f.gpu_ms.p25, f.gpu_ms.p75, f.ratio_to_pow.median, f.ratio_to_pow.p25,
+                     f.ratio_to_pow.p75);
+  }
+  return s;
+}
+
 nlohmann::json to_json(const BenchReport& r) {
   nlohmann::json j = {{"device", r.device}, {"driver", r.driver}};
   for (const auto& t : r.throughput) {
@@ -81,6 +91,15 @@ nlohmann::json to_json(const BenchReport& r) {
                              {"transcendental", c.transcendental}, {"compare", c.compare}, {"select", c.select},
                              {"branch", c.branch}, {"convert", c.convert}, {"total", c.total()}};
   }
+  auto fragment_json = [](const FragmentResult& f) {
+    nlohmann::json t = stats_json(f.gpu_ms);
+    for (auto* v : {&t["median"], &t["p25"], &t["p75"], &t["min"], &t["max"]}) *v = v->get<double>() * 1e6;
+    return nlohmann::json{{"scene", f.scene}, {"name", f.model}, {"kernel", f.model}, {"width", f.width},
+                          {"height", f.height}, {"pixels", static_cast<double>(f.width) * f.height},
+                          {"time_ns", t}, {"ratio_to_pow", stats_json(f.ratio_to_pow)}};
+  };
+  for (const auto& f : r.fragment) j["fragment"].push_back(fragment_json(f));
+  for (const auto& f : r.render_scaling) j["render_scaling"].push_back(fragment_json(f));
   for (const auto& h : r.host_cost) {
     j["host_cost"].push_back({{"model", h.model}, {"source", h.source}, {"ns", stats_json(h.ns)}});
   }

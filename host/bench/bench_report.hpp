@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/fragment.hpp"
 #include "bench/host_cost.hpp"
 #include "bench/opcount.hpp"
 #include "bench/throughput.hpp"
@@ -31,12 +32,15 @@ struct BenchReport {
   std::vector<ScalingPoint> scaling;
   std::vector<std::pair<std::string, OpCounts>> op_counts;
   std::vector<HostCostRow> host_cost;
+  std::vector<FragmentResult> fragment;        // per scene and model
+  std::vector<FragmentResult> render_scaling;  // teapot at several resolutions
 };
 
 std::string throughput_table(const ThroughputResult& r);
 std::string op_count_table(const BenchReport& r);
 std::string host_cost_table(const BenchReport& r);
 std::string scaling_table(const BenchReport& r);
+std::string fragment_table(const std::vector<FragmentResult>& rows);
 nlohmann::json to_json(const BenchReport& r);
 
 }  // namespace fcomb::bench

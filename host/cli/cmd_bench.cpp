@@ -1,6 +1,7 @@
 // `fcomb bench`: every model's cost on the device (compute throughput, op counts, host coefficient cost, scaling).
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <memory>
 
@@ -8,6 +9,7 @@
 
 #include "bench/bench_report.hpp"
 #include "bench/bench_spirv.hpp"
+#include "bench/fragment.hpp"
 #include "bench/host_cost.hpp"
 #include "bench/kernels.hpp"
 #include "bench/opcount.hpp"
@@ -21,6 +23,8 @@
 namespace fcomb::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct BenchOptions {
   std::string device;
   std::string json_path;
@@ -32,6 +36,8 @@ struct BenchOptions {
   bool quick = false;
   bool no_scaling = false;
   bool validation = false;
+  bool no_fragment = false;
+  std::string assets = FCOMB_SOURCE_DIR "/assets";
 };
 
 std::vector<bench::Distribution> distributions(const std::string& s) {
@@ -107,6 +113,40 @@ int run(BenchOptions o) {
     }
     std::printf("scaling of compute time with work:\n\n%s\n", bench::scaling_table(report).c_str());
   }
+  if (!o.no_fragment) {
+    // Fragment cost: a full-screen shading pass (inside a sphere's silhouette) and the Teapot, 1 sample per pixel.
+    const std::vector<std::string> models{"blinn_phong", "schlick", "spherical_gaussian", "f_kv", "f_kub", "f_kub2",
+                                          "f_comb", "f_comb_fit"};
+    const uint32_t size = o.quick ? 128 : 1024;
+    for (const bench::FragmentScene& scene :
+         {bench::FragmentScene{"fullscreen", fs::path(o.assets) / "sphere.gltf", true},
+          bench::FragmentScene{"teapot", fs::path(o.assets) / "teapot.gltf", false}}) {
+      bench::FragmentOptions f;
+      f.models = models;
+      f.shininess = o.shininess;
+      f.width = f.height = size;
+      f.repetitions = o.quick ? 2 : 9;
+      f.warmup = 1;
+      f.progress = progress;
+      const auto rows = bench::measure_fragment(device, scene, f);
+      report.fragment.insert(report.fragment.end(), rows.begin(), rows.end());
+    }
+    std::printf("fragment cost (one sample per pixel):\n\n%s\n", bench::fragment_table(report.fragment).c_str());
+    if (!o.no_scaling) {
+      for (uint32_t side : o.quick ? std::vector<uint32_t>{64, 128} : std::vector<uint32_t>{256, 512, 1024, 2048}) {
+        bench::FragmentOptions f;
+        f.models = {"blinn_phong", "f_comb"};
+        f.shininess = o.shininess;
+        f.width = f.height = side;
+        f.repetitions = o.quick ? 2 : 5;
+        f.warmup = 1;
+        f.progress = progress;
+        const auto rows = bench::measure_fragment(device, {"teapot", fs::path(o.assets) / "teapot.gltf", false}, f);
+        report.render_scaling.insert(report.render_scaling.end(), rows.begin(), rows.end());
+      }
+      std::printf("render time against resolution (Teapot):\n\n%s\n", bench::fragment_table(report.render_scaling).c_str());
+    }
+  }
   for (const auto& k : bench::all_kernels(false)) {
     report.op_counts.emplace_back(k.name, bench::count_ops(gpu::bench_spirv(fmt::format("opcount_{}.spv", k.model_id))));
   }
@@ -142,6 +182,8 @@ Command add_bench_command(CLI::App& app) {
   sub->add_option("--repetitions", o->repetitions, "timed repetitions (default 15)");
   sub->add_flag("--quick", o->quick, "a tiny run (smoke test): 2^12 invocations, 3 repetitions, short scaling");
   sub->add_flag("--no-scaling", o->no_scaling, "skip the throughput-against-work sweep");
+  sub->add_flag("--no-fragment", o->no_fragment, "skip the fragment (render) measurements");
+  sub->add_option("--assets", o->assets, "folder with sphere.gltf and teapot.gltf (default the source tree's assets/)");
   sub->add_flag("--validation", o->validation, "enable the validation layers (slows the run; any message fails it)");
   return [o] { return run(*o); };
 }

@@ -16,5 +16,6 @@ Command add_devices_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_report_command(CLI::App& app);
 
 }  // namespace fcomb::cli

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   add(add_render_command);
   add(add_compare_command);
   add(add_bench_command);
+  add(add_report_command);
 
   try {
     app.parse(argc, argv);

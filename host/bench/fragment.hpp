@@ -1,0 +1,41 @@
+// Fragment cost per model: real renders through the project's renderer, timed by its timestamp queries, the models
+// interleaved within each repetition and the ratio to pow taken within the same repetition.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bench/stats.hpp"
+#include "fcomb/vk/device.hpp"
+
+namespace fcomb::bench {
+
+struct FragmentScene {
+  std::string name;               // "fullscreen" or "teapot"
+  std::filesystem::path path;     // glTF file
+  bool fill_frame = false;        // camera inside the sphere's silhouette: every pixel is shaded once
+};
+
+struct FragmentOptions {
+  std::vector<std::string> models;  // shading-model names; must include blinn_phong
+  double shininess = 80.0;
+  uint32_t width = 1024, height = 1024;
+  uint32_t repetitions = 9, warmup = 2;
+  std::function<void(const std::string&)> progress;
+};
+
+struct FragmentResult {
+  std::string scene;
+  std::string model;
+  uint32_t width = 0, height = 0;
+  Stats gpu_ms;
+  Stats ratio_to_pow;
+};
+
+// Throws std::invalid_argument without blinn_phong, render::InputError for a bad scene.
+std::vector<FragmentResult> measure_fragment(const vk::Device& device, const FragmentScene& scene,
+                                             const FragmentOptions& options);
+
+}  // namespace fcomb::bench

@@ -1,0 +1,119 @@
+// `fcomb report`: the speed-against-error report. Reuses analyze, conform and bench results when given, runs the
+// missing ones (as this executable's own subcommands, so the numbers are exactly what those commands print), then
+// writes the page, the joined JSON and the plots with tools/report.py.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/output_files.hpp"
+#include "models/domain.hpp"
+
+namespace fcomb::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReportOptions {
+  std::string out = "report";
+  std::string analyze_dir, conform_json, bench_json;  // reuse these instead of running
+  std::string device;
+  std::string python = FCOMB_SOURCE_DIR "/.venv/bin/python";
+  bool quick = false;
+};
+
+// Runs argv (no shell) and returns its exit status; stdout goes to `log`.
+int run_child(const std::vector<std::string>& args, const fs::path& log) {
+  std::fprintf(stderr, "fcomb report: running %s\n", args.size() > 1 ? args[1].c_str() : args[0].c_str());
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw OutputError("fork failed");
+  if (pid == 0) {
+    std::FILE* f = std::freopen(log.c_str(), "w", stdout);
+    if (!f) _exit(kExitBadInput);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) throw OutputError("waitpid failed");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : kExitCheckFailed;
+}
+
+void copy_into(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::create_directories(to.parent_path(), ec);
+  fs::copy(from, to, fs::copy_options::overwrite_existing | fs::copy_options::recursive, ec);
+  if (ec) throw OutputError(fmt::format("cannot copy {} to {}: {}", from.string(), to.string(), ec.message()));
+}
+
+int run(const ReportOptions& o) {
+  const fs::path out = o.out, data = out / "data";
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  for (const auto& [given, what] : {std::pair{o.analyze_dir, "--analyze"}, {o.conform_json, "--conform"}, {o.bench_json, "--bench"}}) {
+    if (!given.empty() && !fs::exists(given)) throw DomainError(fmt::format("{} {}: no such file or folder", what, given));
+  }
+  const std::string script = FCOMB_SOURCE_DIR "/tools/report.py";
+  if (!fs::exists(o.python) || !fs::exists(script)) {
+    throw DomainError(fmt::format("the report needs {} and {} (run tools/setup.sh)", o.python, script));
+  }
+  std::error_code ec;
+  fs::create_directories(data, ec);
+  if (ec) throw OutputError(fmt::format("cannot create {}: {}", data.string(), ec.message()));
+  std::vector<std::string> device;
+  if (!o.device.empty()) device = {"--device", o.device};
+
+  if (!o.analyze_dir.empty()) {
+    copy_into(o.analyze_dir, data / "analyze");
+  } else if (run_child({self, "analyze", "--quiet", "--out", (data / "analyze").string()}, data / "analyze.log") != 0) {
+    throw OutputError("fcomb analyze failed (see " + (data / "analyze.log").string() + ")");
+  }
+  if (!o.conform_json.empty()) {
+    copy_into(o.conform_json, data / "conform.json");
+  } else {
+    std::vector<std::string> args{self, "conform", "--json", (data / "conform.json").string()};
+    args.insert(args.end(), device.begin(), device.end());
+    // A failing conformance still gives a report (marked FAIL per model); only a run that wrote nothing stops it.
+    run_child(args, data / "conform.log");
+    if (!fs::exists(data / "conform.json")) throw OutputError("fcomb conform wrote no results (see conform.log)");
+  }
+  if (!o.bench_json.empty()) {
+    copy_into(o.bench_json, data / "bench.json");
+  } else {
+    std::vector<std::string> args{self, "bench", "--json", (data / "bench.json").string()};
+    if (o.quick) args.push_back("--quick");
+    args.insert(args.end(), device.begin(), device.end());
+    if (run_child(args, data / "bench.log") != 0) throw OutputError("fcomb bench failed (see bench.log)");
+  }
+  const int rc = run_child({o.python, script, out.string()}, data / "report.log");
+  if (rc != 0) throw OutputError(fmt::format("tools/report.py failed with {} (see {})", rc, (data / "report.log").string()));
+  std::printf("report: %s/README.md\n", out.string().c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_report_command(CLI::App& app) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* sub = app.add_subcommand("report", "write the speed-against-error report (page, tables, Pareto plots)");
+  sub->add_option("--out", o->out, "report folder (default report)");
+  sub->add_option("--analyze", o->analyze_dir, "reuse this `fcomb analyze` output folder");
+  sub->add_option("--conform", o->conform_json, "reuse this `fcomb conform --json` file");
+  sub->add_option("--bench", o->bench_json, "reuse this `fcomb bench --json` file");
+  sub->add_option("--device", o->device, "device for the runs it makes");
+  sub->add_option("--python", o->python, "Python with numpy and matplotlib (default the set-up's .venv)");
+  sub->add_flag("--quick", o->quick, "a quick benchmark (smoke runs)");
+  return [o] { return run(*o); };
+}
+
+}  // namespace fcomb::cli
