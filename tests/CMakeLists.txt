@@ -26,3 +26,8 @@ add_subdirectory(glsl)
 # `fcomb conform` end to end on lavapipe with validation: the command users run on their own driver.
 add_test(NAME conform_cli COMMAND fcomb conform --validation --json ${CMAKE_CURRENT_BINARY_DIR}/conform.json)
 set_tests_properties(conform_cli PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600)
+
+# The benchmark and the report end to end, tiny: they run, their outputs are well formed. No timing is asserted.
+add_test(NAME bench_cli_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_report_smoke.sh $<TARGET_FILE:fcomb>
+         ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+set_tests_properties(bench_cli_smoke PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600)

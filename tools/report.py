@@ -127,8 +127,14 @@ def band_error(row, band):
 
 
 def plot_pareto(rows, band, path):
-    pts = []
+    # Formulations of one function share its error: plot only the fastest of them (the table lists all).
+    best = {}
     for r in rows:
+        key = SAME_FUNCTION.get(r["name"], r["name"])
+        if key not in best or r["ratio_to_pow"] < best[key]["ratio_to_pow"]:
+            best[key] = r
+    pts = []
+    for r in best.values():
         b = band_error(r, band)
         if b is not None:
             pts.append((r["name"], r["ratio_to_pow"], max(b["max_abs"], 1e-7)))
@@ -209,7 +215,7 @@ def markdown(rows, fronts, conform, bench, analyze):
         b = band_error(r, "[32, 100)")
         lines.append(f"| {LABEL.get(r['name'], r['name'])} | {r['ratio_to_pow']:.3f} | "
                      f"{fmt(r['fragment_fullscreen_ratio_to_pow'])} | {fmt(r['fragment_teapot_ratio_to_pow'])} | "
-                     f"{fmt(b and b['max_abs'], '{:.4f}')} | {fmt(b and 100 * b['max_rel_epicenter'], '{:.2f} %')} | "
+                     f"{fmt(b and b['max_abs'], '{:.3g}')} | {fmt(b and 100 * b['max_rel_epicenter'], '{:.2f} %')} | "
                      f"{r['conformance']} |")
     lines += ["", "## Cost against error per n band", ""]
     for band in band_names(rows):

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# `fcomb bench --quick` with validation and `fcomb report --quick` run and write well-formed output.
+set -u
+fcomb=$1
+python=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failed=0
+passed=0
+check() {  # check DESCRIPTION COMMAND...
+  local what=$1
+  shift
+  if "$@" >"$tmp/log" 2>&1; then passed=$((passed + 1)); else echo "FAIL: $what"; tail -20 "$tmp/log"; failed=$((failed + 1)); fi
+}
+check "bench --quick --validation" "$fcomb" bench --quick --validation --json "$tmp/bench.json"
+check "bench JSON has every section" "$python" -c "
+import json, sys
+j = json.load(open('$tmp/bench.json'))
+assert j['validation_messages'] == 0
+names = {k['name'] for k in j['throughput'][0]['kernels']}
+assert {'empty', 'blinn_phong', 'f_comb', 'f_comb_branch', 'f_kub'} <= names, names
+assert all(k['time_ns']['count'] == 3 and k['time_ns']['median'] > 0 for k in j['throughput'][0]['kernels'])
+assert {f['scene'] for f in j['fragment']} == {'fullscreen', 'teapot'}
+assert j['scaling'] and j['render_scaling'] and j['op_counts']['f_comb']['total'] > 0 and j['host_cost']
+"
+check "bench rejects a bad kernel" bash -c "'$fcomb' bench --quick --kernel nope 2>/dev/null; test \$? -eq 2"
+check "report from the bench run" "$fcomb" report --quick --out "$tmp/report" --bench "$tmp/bench.json"
+check "report page and plots" test -s "$tmp/report/README.md" -a -s "$tmp/report/report.json" -a -s "$tmp/report/pareto_32-100.png"
+check "report rejects a missing input" bash -c "'$fcomb' report --out '$tmp/r2' --bench /nonexistent.json 2>/dev/null; test \$? -eq 2"
+echo "bench/report smoke: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
