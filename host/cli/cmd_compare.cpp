@@ -211,11 +211,14 @@ int run(const CompareCliOptions& o) {
   j["validation"] = c.validation;
   j["validation_messages"] = messages;
   j["total_ms"] = ms_since(total_start);
-  write_file_atomically(dir / "metrics.json", j.dump(2) + "\n");
-  write_file_atomically(dir / "metrics.md", table);
+  // Named by scene, so several scenes can share one output folder (the main job renders Teapot and Robot there).
+  const std::string metrics_file = fmt::format("{}_metrics", scene.name);
+  write_file_atomically(dir / (metrics_file + ".json"), j.dump(2) + "\n");
+  write_file_atomically(dir / (metrics_file + ".md"), table);
   if (!c.json_path.empty()) write_file_atomically(c.json_path, j.dump(2) + "\n");
-  std::fprintf(stderr, "fcomb compare: wrote %zu images, %zu heatmaps, %s and metrics.json to %s (%.0f ms)\n",
-               runs.size(), runs.size() - 1, sheet_file.c_str(), dir.string().c_str(), ms_since(total_start));
+  std::fprintf(stderr, "fcomb compare: wrote %zu images, %zu heatmaps, %s and %s.json to %s (%.0f ms)\n",
+               runs.size(), runs.size() - 1, sheet_file.c_str(), metrics_file.c_str(), dir.string().c_str(),
+               ms_since(total_start));
   if (messages > 0) {
     std::fprintf(stderr, "fcomb: error: %zu Vulkan validation messages\n", messages);
     return kExitCheckFailed;

@@ -71,7 +71,7 @@ expect 2 "f_kub has no fit" -- render "$s/sphere.gltf" --out "$tmp/x.png" --sour
 expect 2 "missing --out" -- render "$s/sphere.gltf"
 [ ! -e "$tmp/x.png" ] || fail "a rejected render wrote an image"
 
-# compare: every file, metrics.json parses, the reference's own metrics are 0.
+# compare: every file, <scene>_metrics.json parses, the reference's own metrics are 0.
 expect 0 "compare" -- compare "$s/spheres.gltf" --out "$tmp/cmp" --width 160 --height 64 --validation
 for m in blinn_phong f_kv f_kub f_comb; do
   [ -s "$tmp/cmp/spheres_$m.png" ] || fail "compare: no spheres_$m.png"
@@ -83,7 +83,7 @@ done
 grep -q '^| f_comb |' "$tmp/out" || fail "compare: no markdown table on stdout"
 python3 -c "
 import json
-j = json.load(open('$tmp/cmp/metrics.json'))
+j = json.load(open('$tmp/cmp/spheres_metrics.json'))
 m = {r['model']: r for r in j['models']}
 assert list(m) == ['blinn_phong', 'f_kv', 'f_kub', 'f_comb'], list(m)
 r = m['blinn_phong']
@@ -92,7 +92,7 @@ assert m['f_kv']['max_abs'] > m['f_comb']['max_abs'] > 0, (m['f_kv']['max_abs'],
 assert m['f_comb']['n'] == [5.0, 36.0, 80.0, 256.0], m['f_comb']['n']
 assert j['validation_messages'] == 0
 assert sorted(j['pipelines']) == sorted(m), j['pipelines']
-" || fail "compare metrics.json"
+" || fail "compare spheres_metrics.json"
 expect 0 "compare without the reference listed" -- compare "$s/sphere.gltf" --out "$tmp/cmp2" --models f_comb,schlick \
   --width 64 --height 64 --source paper_fit
 [ -s "$tmp/cmp2/sphere_blinn_phong.png" ] || fail "compare must render the reference"
