@@ -8,6 +8,8 @@ add_library(fcomb_models STATIC
   models/connect.cpp
   models/f_comb.cpp
   models/model.cpp
+  models/remez.cpp
+  models/f_comb_minimax.cpp
   gpu/lobe_params.cpp
 )
 add_library(fcomb::models ALIAS fcomb_models)

@@ -7,6 +7,7 @@ add_executable(fcomb_host_tests
   sources_test.cpp
   paper_claims_test.cpp
   stability_test.cpp
+  minimax_test.cpp
 )
 target_link_libraries(fcomb_host_tests PRIVATE fcomb_analysis GTest::gtest_main)
 set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -55,6 +55,10 @@ std::vector<double> error_grid(const ModelInstance& m) {
     add_both_sides(grid, p->u_connect, n);
     add_both_sides(grid, p->kub2.u_tail, n);
   }
+  if (const auto* x = m.minimax()) {
+    add_both_sides(grid, x->u_junction, n);
+    add_both_sides(grid, x->u_tail, n);
+  }
   return grid;
 }
 

@@ -24,6 +24,7 @@ std::vector<Kernel> all_kernels(bool with_fp16) {
       {"f_comb_both", kFcombBoth, false, Model::f_comb, "both sides evaluated (F_KV in c), result selected"},
       {"f_comb_both_u", kFcombBothU, false, Model::f_comb, "both sides evaluated in u, result selected"},
       {"f_comb_fit", gpu::kGlslModelFcombFit, false, Model::f_comb, "coefficients from n in the shader"},
+      {"f_comb_minimax", glsl_model_id(Model::f_comb_minimax), false, Model::f_comb_minimax, "fcomb's minimax fit, F_COMB's code"},
   };
   if (with_fp16) {
     for (Model m : {Model::f_kv, Model::f_kub, Model::f_kub2, Model::f_comb}) {

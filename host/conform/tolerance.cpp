@@ -93,6 +93,11 @@ double tolerance_at(const Variant& v, const ModelInstance& ref, double c, double
                                                           : 0.0;
       return cubic_bound(b, u, U, extra) + floor;
     }
+    case Model::f_comb_minimax: {
+      const MinimaxFcomb& x = *ref.minimax();
+      const std::array<double, 4> head{x.q[0], x.q[1], x.q[2], 0.0};
+      return cubic_bound(u <= x.u_junction ? head : x.b, u, U, 0.0) + floor;
+    }
   }
   return floor;
 }
@@ -118,6 +123,18 @@ double junction_other(const ModelInstance& m, double c, bool below) {
   return below ? std::clamp(cubic_u_form(p.kub2, lobe_u(c, p.n)), 0.0, 1.0) : f_kv(c, p.n);
 }
 
+double minimax_tail_other(const ModelInstance& m, double c, bool below) {
+  const MinimaxFcomb& x = *m.minimax();
+  const double u = lobe_u(c, x.n);
+  return below ? 0.0 : std::clamp(((x.b[3] * u + x.b[2]) * u + x.b[1]) * u + x.b[0], 0.0, 1.0);
+}
+double minimax_junction_other(const ModelInstance& m, double c, bool below) {
+  const MinimaxFcomb& x = *m.minimax();
+  const double u = lobe_u(c, x.n);
+  return below ? std::clamp(((x.b[3] * u + x.b[2]) * u + x.b[1]) * u + x.b[0], 0.0, 1.0)
+               : std::clamp((x.q[2] * u + x.q[1]) * u + x.q[0], 0.0, 1.0);
+}
+
 std::vector<Branch> branches(const Variant& v, const ModelInstance& ref) {
   const double U = ulp(v.precision);
   const double rel = v.paper_fit_in_shader ? 32.0 * U : 0.5 * U;
@@ -126,6 +143,10 @@ std::vector<Branch> branches(const Variant& v, const ModelInstance& ref) {
   if (const auto* p = ref.comb()) {
     out.push_back({p->u_connect, rel, junction_other});
     out.push_back({p->kub2.u_tail, rel, tail_other});
+  }
+  if (const auto* x = ref.minimax()) {
+    out.push_back({x->u_junction, rel, minimax_junction_other});
+    out.push_back({x->u_tail, rel, minimax_tail_other});
   }
   return out;
 }

@@ -21,11 +21,12 @@ static_assert(offsetof(LobeParams, shape) == 32);
 static_assert(sizeof(LobeParams) == 48);
 
 // The block for one instance. Models without coefficients only fill shape.x = n; F_KUB/F_KUB2 have
-// u_connect = -1 (never true). Conversion to float rounds each value to nearest.
+// u_connect = -1 (never true); the minimax F_COMB fills it as F_COMB (its quadratic as the epicenter). Conversion to float rounds each value to nearest.
 LobeParams lobe_params(const ModelInstance& m);
 
-// The GLSL model id (FCOMB_MODEL_* in lobe.glsl): fcomb::Model's order, plus the in-shader fits variant.
-inline int glsl_model_id(Model m) { return static_cast<int>(m); }
+// The GLSL model id (FCOMB_MODEL_* in lobe.glsl): fcomb::Model's order up to F_COMB (7), then the in-shader
+// fits variant (8, no Model of its own) and the minimax F_COMB (9).
 inline constexpr int kGlslModelFcombFit = 8;
+inline int glsl_model_id(Model m) { return m == Model::f_comb_minimax ? 9 : static_cast<int>(m); }
 
 }  // namespace fcomb::gpu

@@ -23,6 +23,7 @@ std::string_view to_string(Model m) {
     case Model::f_kub: return "f_kub";
     case Model::f_kub2: return "f_kub2";
     case Model::f_comb: return "f_comb";
+    case Model::f_comb_minimax: return "f_comb_minimax";
   }
   return "?";
 }
@@ -34,10 +35,12 @@ std::optional<Model> parse_model(std::string_view s) {
   return std::nullopt;
 }
 
-bool has_coefficients(Model m) { return m == Model::f_kub || m == Model::f_kub2 || m == Model::f_comb; }
+bool has_coefficients(Model m) {
+  return m == Model::f_kub || m == Model::f_kub2 || m == Model::f_comb || m == Model::f_comb_minimax;
+}
 
 bool supports_source(Model m, CoeffSource source) {
-  if (!has_coefficients(m)) return source == CoeffSource::exact;
+  if (!has_coefficients(m) || m == Model::f_comb_minimax) return source == CoeffSource::exact;
   if (source == CoeffSource::paper_fit) return m != Model::f_kub;
   return true;
 }
@@ -52,6 +55,10 @@ ModelInstance::ModelInstance(Model model, double n, CoeffSource source, std::opt
     case Model::f_kub: params_ = f_kub_coefficients(n, source); break;
     case Model::f_kub2: params_ = f_kub2_coefficients(n, source); break;
     case Model::f_comb: params_ = f_comb_parameters(n, source, connect.value_or(default_connect_source(source))); break;
+    // The table (5e-8 from the direct fit, no fitting at load) where it reaches, the direct fit below n = 5.
+    case Model::f_comb_minimax:
+      params_ = n >= kMinimaxTableMinN ? minimax_fcomb_from_table(n) : fit_minimax_fcomb(n);
+      break;
     default: break;
   }
 }
@@ -66,6 +73,7 @@ double ModelInstance::operator()(double c) const {
     case Model::f_kub: return f_kub(c, std::get<CubicCoefficients>(params_));
     case Model::f_kub2: return f_kub2(c, std::get<CubicCoefficients>(params_));
     case Model::f_comb: return f_comb(c, std::get<FcombParameters>(params_));
+    case Model::f_comb_minimax: return minimax_fcomb(c, std::get<MinimaxFcomb>(params_));
   }
   return 0.0;
 }

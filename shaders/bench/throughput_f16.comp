@@ -23,6 +23,7 @@ float16_t evaluate(float16_t t, FcombLobe16 lobe) {
     case FCOMB_MODEL_F_KUB: return fcomb_f_kub_f16(t, lobe);
     case FCOMB_MODEL_F_KUB2: return fcomb_f_kub2_f16(t, lobe);
     case FCOMB_MODEL_F_COMB: return fcomb_f_comb_f16(t, lobe);
+    case FCOMB_MODEL_F_COMB_MINIMAX: return fcomb_f_comb_f16(t, lobe);
   }
   return t;
 }

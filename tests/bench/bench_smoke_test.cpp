@@ -56,10 +56,9 @@ TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
     EXPECT_GT(k.evaluations_per_second, 0.0) << k.kernel.name;
     // The checksum is the sum over invocations and iterations of the model: recompute it on the CPU.
     if (k.kernel.name == "empty") continue;
-    const Model m = k.kernel.name == "f_comb_fit" || k.kernel.name.rfind("f_comb", 0) == 0 ? Model::f_comb
-                                                                                            : k.kernel.coefficients;
+    // Every kernel computes its coefficients' model (F_COMB's other forms are F_COMB), except the in-shader fits.
     const ModelInstance ref = k.kernel.name == "f_comb_fit" ? ModelInstance(Model::f_comb, 80.0, CoeffSource::paper_fit)
-                                                            : ModelInstance(m, 80.0);
+                                                            : ModelInstance(k.kernel.coefficients, 80.0);
     double expected = 0.0;
     // Four chains per invocation, offset by quarter steps (shaders/bench/throughput.comp), one pass of 4.
     for (float c0 : cosines) {

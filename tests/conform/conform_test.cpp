@@ -50,7 +50,7 @@ class Conform : public ::testing::Test {
 // The full default grid, every variant: what `fcomb conform` runs.
 TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
   const ConformReport r = run_conformance(*device_, ConformOptions{});
-  ASSERT_EQ(r.results.size(), 13u);  // 8 models + in-shader fits + 4 float16
+  ASSERT_EQ(r.results.size(), 15u);  // 9 models + in-shader fits + 5 float16
   for (const auto& v : r.results) {
     EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
     EXPECT_EQ(v.checked, r.cosines * r.shininess + (v.variant.precision == Precision::fp16 ? 3 * r.shininess : 0));

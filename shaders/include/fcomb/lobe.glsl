@@ -4,7 +4,7 @@
 #ifndef FCOMB_LOBE_GLSL
 #define FCOMB_LOBE_GLSL
 
-// Model ids; the order is fcomb::Model's in host/models/model.hpp (tests/glsl_ids_test.cpp checks it).
+// Model ids: fcomb::gpu::glsl_model_id in host/gpu/lobe_params.hpp (tests/glsl/glsl_ids_test.cpp checks them).
 #define FCOMB_MODEL_BLINN_PHONG 0
 #define FCOMB_MODEL_PHONG 1
 #define FCOMB_MODEL_SCHLICK 2
@@ -16,6 +16,8 @@
 // F_COMB with its coefficients evaluated in the shader from n (the paper's power-of-two fits), for shininess
 // that varies per pixel. Costlier; valid for n in [5, 256] (n is clamped into that range).
 #define FCOMB_MODEL_F_COMB_FIT 8
+// F_COMB's shape with coefficients, junction and tail fitted by minimax on the host (fcomb's own; README).
+#define FCOMB_MODEL_F_COMB_MINIMAX 9
 
 // One material's lobe, computed on the host (fcomb::gpu::LobeParams mirrors it; std140 and std430 alike):
 //   cubic = (b0, b1, b2, b3): the cubic in its stable form p(u) = b0 + u (b1 + u (b2 + u b3)) (F_KUB, F_KUB2,

@@ -6,6 +6,7 @@
 // With a constant model the switch folds away and the pipeline holds only that model's code.
 #include "blinn_phong.glsl"
 #include "f_comb.glsl"
+#include "f_comb_minimax.glsl"
 #include "f_kub.glsl"
 #include "f_kub2.glsl"
 #include "f_kv.glsl"
@@ -27,6 +28,7 @@ float fcomb_specular(int model, float c, FcombLobe lobe) {
     case FCOMB_MODEL_F_KUB2: return fcomb_f_kub2(c, lobe);
     case FCOMB_MODEL_F_COMB: return fcomb_f_comb(c, lobe);
     case FCOMB_MODEL_F_COMB_FIT: return fcomb_f_comb_fit(c, n);
+    case FCOMB_MODEL_F_COMB_MINIMAX: return fcomb_f_comb_minimax(c, lobe);
   }
   return 0.0;
 }
