@@ -23,6 +23,7 @@ add_library(fcomb_analysis STATIC
   analysis/sweep.cpp
   analysis/source_distance.cpp
   analysis/report_tables.cpp
+  analysis/error_budget.cpp
 )
 target_include_directories(fcomb_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcomb_analysis PUBLIC fcomb_models nlohmann_json::nlohmann_json)
@@ -75,7 +76,7 @@ add_library(fcomb_render STATIC
   render/contact_sheet.cpp
 )
 target_include_directories(fcomb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fcomb_render PUBLIC fcomb_models fcomb::vk fcomb_embedded_spirv glm::glm
+target_link_libraries(fcomb_render PUBLIC fcomb_models fcomb_analysis fcomb::vk fcomb_embedded_spirv glm::glm
                       nlohmann_json::nlohmann_json PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
 # The CLI11 options render and compare share, kept out of fcomb_render so the library has no CLI dependency.
 add_library(fcomb_render_cli STATIC render/cli_options.cpp)

@@ -8,9 +8,11 @@ add_executable(fcomb_host_tests
   paper_claims_test.cpp
   stability_test.cpp
   minimax_test.cpp
+  error_budget_test.cpp
 )
 target_link_libraries(fcomb_host_tests PRIVATE fcomb_analysis GTest::gtest_main)
 set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+target_compile_definitions(fcomb_host_tests PRIVATE FCOMB_REPORT_BENCH_JSON="${PROJECT_SOURCE_DIR}/report/data/bench.json")
 gtest_discover_tests(fcomb_host_tests DISCOVERY_TIMEOUT 60)
 
 # The scenes in assets/ are exactly what their generators in tools/ produce, and structurally valid glTF.
@@ -32,3 +34,8 @@ set_tests_properties(conform_cli PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" L
 add_test(NAME bench_cli_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_report_smoke.sh $<TARGET_FILE:fcomb>
          ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 set_tests_properties(bench_cli_smoke PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600)
+
+# `fcomb render --max-error`: the budget decides which pipelines are built.
+add_test(NAME render_budget COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_budget_test.sh $<TARGET_FILE:fcomb>
+         ${PROJECT_SOURCE_DIR}/assets/sphere.gltf)
+set_tests_properties(render_budget PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300)

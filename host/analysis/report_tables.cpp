@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/error_budget.hpp"
 #include "models/blinn_phong.hpp"
 #include "models/connect.hpp"
 #include "models/f_kub2.hpp"
@@ -75,7 +76,54 @@ std::string verdict(const ClaimCheck& c) {
   return "not reproduced";
 }
 
+// The budget's choice at n from the sweep's errors; pow (error 0) when nothing cheaper qualifies.
+std::pair<Model, double> budget_choice(const std::vector<SweepRow>& rows, double budget, double n) {
+  std::pair<Model, double> best{Model::blinn_phong, 1.0};
+  double best_err = 0.0;
+  for (const ModelCost& mc : default_model_costs()) {
+    for (const SweepRow& r : rows) {
+      if (r.model != mc.model || r.source != CoeffSource::exact || r.n != n || !r.metrics) continue;
+      const double err = mc.model == Model::blinn_phong ? 0.0 : r.metrics->max_abs;
+      if (err <= budget && (mc.cost < best.second || (mc.cost == best.second && err < best_err))) {
+        best = {mc.model, mc.cost};
+        best_err = err;
+      }
+    }
+  }
+  return best;
+}
+
 }  // namespace
+
+std::string budget_markdown(const std::vector<SweepRow>& rows, const std::vector<double>& budgets,
+                            const std::vector<double>& ns) {
+  std::string s = "| n |";
+  for (double b : budgets) s += fmt::format(" max error {:g} |", b);
+  s += "\n|---|";
+  for (std::size_t i = 0; i < budgets.size(); ++i) s += "---|";
+  s += "\n";
+  for (double n : ns) {
+    s += fmt::format("| {:g} |", n);
+    for (double b : budgets) {
+      const auto [m, cost] = budget_choice(rows, b, n);
+      s += fmt::format(" {} ({:.2f}) |", to_string(m), cost);
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+nlohmann::json budget_json(const std::vector<SweepRow>& rows, const std::vector<double>& budgets,
+                           const std::vector<double>& ns) {
+  auto j = nlohmann::json::array();
+  for (double n : ns) {
+    for (double b : budgets) {
+      const auto [m, cost] = budget_choice(rows, b, n);
+      j.push_back({{"n", n}, {"budget", b}, {"model", to_string(m)}, {"cost", cost}});
+    }
+  }
+  return j;
+}
 
 std::string claims_markdown(const std::vector<ClaimCheck>& claims) {
   std::string s =

@@ -15,6 +15,12 @@ namespace fcomb {
 std::string claims_markdown(const std::vector<ClaimCheck>& claims);
 std::string model_summary_markdown(const std::vector<SweepRow>& rows, double n_max);
 std::string source_distance_markdown(const std::vector<SourceDistanceRow>& rows);
+// Which model an error budget picks at each n (the cheapest by `default_model_costs` whose max abs error in `rows`
+// is within the budget): what `fcomb render --max-error` does per material.
+std::string budget_markdown(const std::vector<SweepRow>& rows, const std::vector<double>& budgets,
+                            const std::vector<double>& ns);
+nlohmann::json budget_json(const std::vector<SweepRow>& rows, const std::vector<double>& budgets,
+                           const std::vector<double>& ns);
 
 std::string metrics_csv(const std::vector<SweepRow>& rows);
 std::string source_distance_csv(const std::vector<SourceDistanceRow>& rows);

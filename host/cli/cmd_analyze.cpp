@@ -34,6 +34,9 @@ std::vector<double> integers(double lo, double hi) {
   return v;
 }
 
+const std::vector<double> kBudgets{0.05, 0.01, 0.002};
+const std::vector<double> kBudgetNs{1, 2, 5, 10, 20, 36, 80, 128, 256, 512, 1000};
+
 int run(const AnalyzeOptions& o) {
   require_shininess(o.n_max, 256.0, kMaxShininess, "--n-max");
   const std::filesystem::path out = o.out_dir;
@@ -53,7 +56,9 @@ int run(const AnalyzeOptions& o) {
   const std::string markdown =
       "## The paper's claims (Romanyuk et al. 2023, Figs. 5-7)\n\n" + claims_markdown(claims) +
       "\n## Every model against exact Blinn-Phong c^n\n\n" + model_summary_markdown(rows, o.n_max) +
-      "\n## Coefficient sources against the exact solve\n\n" + source_distance_markdown(distances);
+      "\n## Coefficient sources against the exact solve\n\n" + source_distance_markdown(distances) +
+      "\n## Which model an error budget picks (cheapest within the budget; compute cost relative to pow on "
+      "lavapipe in brackets)\n\n" + budget_markdown(rows, kBudgets, kBudgetNs);
   std::fputs(markdown.c_str(), stdout);
 
   progress("writing " + out.string());
@@ -64,6 +69,7 @@ int run(const AnalyzeOptions& o) {
   write_file_atomically(out / "connect.csv", connect_csv());
   write_file_atomically(out / "near_connect.csv", near_connect_csv({36.0, 70.0, 80.0, 150.0}));
   const nlohmann::json summary = {{"paper_claims", claims_json(claims)},
+                                  {"error_budget", budget_json(rows, kBudgets, kBudgetNs)},
                                   {"models", model_summary_json(rows, o.n_max)},
                                   {"n_max", o.n_max},
                                   {"files", {"analyze.md", "metrics.csv", "sources.csv", "curves.csv", "connect.csv",

@@ -1,6 +1,7 @@
 // `fcomb render`: one glTF scene, one image (PNG 8-bit sRGB or EXR float linear), shaded with one fcomb specular
 // model per material through a Vulkan graphics pipeline specialised for that model.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -30,6 +31,9 @@ struct RenderCliOptions {
   std::string out;
   std::string model = "f_comb";
   CLI::Option* model_opt = nullptr;
+  double max_error = 0.0;
+  CLI::Option* max_error_opt = nullptr;
+  std::string costs;
 };
 
 int run(const RenderCliOptions& o) {
@@ -54,6 +58,16 @@ int run(const RenderCliOptions& o) {
   shading.source = render::coeff_source(c);
   shading.shininess = render::shininess_override(c);
   shading.normalize = c.normalize;
+  if (o.max_error_opt->count() > 0) {
+    if (o.model_opt->count() > 0) throw render::InputError("--model and --max-error exclude each other");
+    if (!(o.max_error > 0.0) || !std::isfinite(o.max_error)) {
+      throw render::InputError(fmt::format("--max-error must be a positive number, not {}", o.max_error));
+    }
+    shading.max_error = o.max_error;
+    if (!o.costs.empty()) shading.costs = model_costs_from_bench(o.costs);
+  } else if (!o.costs.empty()) {
+    throw render::InputError("--costs needs --max-error");
+  }
   t = Clock::now();
   const render::ShadingPlan plan = render::plan_shading(scene, shading);
   const double coefficients_ms = ms_since(t);
@@ -133,6 +147,10 @@ Command add_render_command(CLI::App& app) {
   o->model_opt = sub->add_option("--model", o->model,
                                  "specular model for every material (default f_comb, or extras.fcomb.model per "
                                  "material): " + render::shading_model_names());
+  o->max_error_opt = sub->add_option("--max-error", o->max_error,
+                                     "per material, the cheapest model whose max abs error at its n is within this "
+                                     "budget (e.g. 0.01); excludes --model");
+  sub->add_option("--costs", o->costs, "model costs from a `fcomb bench --json` file (default: lavapipe's)");
   return [o] {
     try {
       return run(*o);

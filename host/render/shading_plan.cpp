@@ -22,6 +22,7 @@ ShadingPlan plan_shading(const Scene& scene, const ShadingOptions& o) {
         }
         const Shininess n = material_shininess(m, o.shininess);
         plan.shininess.push_back(n);
+        if (o.max_error) model = *parse_shading_model(to_string(cheapest_within_budget(*o.max_error, n.n, o.costs).model));
         // Exact equality of n is the right key: the same n from two materials gives bit-identical coefficients.
         auto it = std::find_if(plan.sets.begin(), plan.sets.end(),
                                [&](const CoefficientSet& s) { return s.model == model && s.n == n.n; });

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "analysis/error_budget.hpp"
 #include "models/coeff_source.hpp"
 #include "render/gpu_layout.hpp"
 #include "render/scene.hpp"
@@ -20,6 +21,10 @@ struct ShadingOptions {
     bool fallback_to_exact = false;       // a model without `source` uses exact instead of failing (compare)
     std::optional<double> shininess;      // --shininess: overrides every material
     bool normalize = false;               // --normalize: specular scale (n + 2) / 2
+    // --max-error: per material, the cheapest model (by `costs`) whose max abs error at the material's n is within
+    // this budget; overrides the models above. Only the pipelines chosen are built.
+    std::optional<double> max_error;
+    std::vector<ModelCost> costs = default_model_costs();
 };
 
 struct ShadingPlan {
