@@ -10,6 +10,7 @@ add_library(fcomb_models STATIC
   models/model.cpp
   models/remez.cpp
   models/f_comb_minimax.cpp
+  models/f_pieces.cpp
   gpu/lobe_params.cpp
 )
 add_library(fcomb::models ALIAS fcomb_models)

@@ -9,6 +9,7 @@ add_executable(fcomb_host_tests
   stability_test.cpp
   minimax_test.cpp
   error_budget_test.cpp
+  pieces_test.cpp
 )
 target_link_libraries(fcomb_host_tests PRIVATE fcomb_analysis GTest::gtest_main)
 set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
