@@ -116,7 +116,7 @@ int run(BenchOptions o) {
   if (!o.no_fragment) {
     // Fragment cost: a full-screen shading pass (inside a sphere's silhouette) and the Teapot, 1 sample per pixel.
     const std::vector<std::string> models{"blinn_phong", "schlick", "spherical_gaussian", "f_kv", "f_kub", "f_kub2",
-                                          "f_comb", "f_comb_fit"};
+                                          "f_comb", "f_comb_fit", "f_comb_minimax"};
     const uint32_t size = o.quick ? 128 : 1024;
     for (const bench::FragmentScene& scene :
          {bench::FragmentScene{"fullscreen", fs::path(o.assets) / "sphere.gltf", true},
