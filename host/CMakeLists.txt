@@ -11,6 +11,9 @@ add_library(fcomb_models STATIC
   models/remez.cpp
   models/f_comb_minimax.cpp
   models/f_pieces.cpp
+  models/cook_torrance.cpp
+  models/low_abc.cpp
+  models/roughness_mapping.cpp
   gpu/lobe_params.cpp
 )
 add_library(fcomb::models ALIAS fcomb_models)
@@ -97,3 +100,14 @@ add_executable(fcomb
 target_link_libraries(fcomb PRIVATE fcomb_analysis fcomb_conform fcomb_render_cli CLI11::CLI11)
 # The one executable lives at build/fcomb so the README's commands stay short.
 set_target_properties(fcomb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# fcomb_export: Disney BRDF Explorer files with the coefficients computed in GLSL from n (fcomb export-brdf).
+add_library(fcomb_export STATIC export/brdf_export.cpp)
+target_include_directories(fcomb_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fcomb_export PUBLIC fcomb_models PRIVATE fmt::fmt)
+target_compile_definitions(fcomb_export PRIVATE FCOMB_VERSION="${PROJECT_VERSION}")
+target_sources(fcomb PRIVATE cli/cmd_export_brdf.cpp)
+target_link_libraries(fcomb PRIVATE fcomb_export)
+
+# The drop-in package: single-file GLSL, install rules, fcombConfig.cmake (docs/engine-integration.md).
+include(${PROJECT_SOURCE_DIR}/cmake/fcombPackage.cmake)

@@ -40,3 +40,28 @@ set_tests_properties(bench_cli_smoke PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV
 add_test(NAME render_budget COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_budget_test.sh $<TARGET_FILE:fcomb>
          ${PROJECT_SOURCE_DIR}/assets/sphere.gltf)
 set_tests_properties(render_budget PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300)
+
+# The physically based models of the paper's survey (Cook-Torrance, Löw ABC) and the shininess-roughness mappings.
+add_executable(fcomb_pbr_tests pbr_test.cpp)
+target_link_libraries(fcomb_pbr_tests PRIVATE fcomb_models GTest::gtest_main)
+gtest_discover_tests(fcomb_pbr_tests TEST_PREFIX "pbr." DISCOVERY_TIMEOUT 60)
+
+# Reliability (issue 7): malformed-scene corpus, CLI bad numbers, repeated runs (tests/corpus/).
+add_subdirectory(corpus)
+
+# Engine integration (issue 8): the installed package and its consumer, the single-file GLSL, SPIRV-Cross
+# translation to HLSL and MSL, and the BRDF Explorer export.
+add_subdirectory(package)
+add_subdirectory(translate)
+add_subdirectory(brdf)
+
+# libFuzzer target (tools/fuzz.sh configures build-fuzz/ with clang and -DFCOMB_BUILD_FUZZERS=ON).
+option(FCOMB_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(FCOMB_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+# fcomb render --model cook_torrance / low_abc on lavapipe with validation: highlight position, CPU reference, no NaN.
+add_executable(fcomb_pbr_render_tests render/pbr_render_test.cpp)
+target_link_libraries(fcomb_pbr_render_tests PRIVATE fcomb_render fcomb_render_test_scenes GTest::gtest_main)
+gtest_discover_tests(fcomb_pbr_render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300)

@@ -11,6 +11,7 @@ packages=(
   libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools libglfw3-dev
   libgtest-dev libgmock-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   python3 python3-venv
+  clang-14 libclang-rt-14-dev  # the libFuzzer target (tools/fuzz.sh)
 )
 
 sudo_cmd=()

@@ -17,5 +17,6 @@ Command add_render_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_report_command(CLI::App& app);
+Command add_export_brdf_command(CLI::App& app);
 
 }  // namespace fcomb::cli

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   add(add_compare_command);
   add(add_bench_command);
   add(add_report_command);
+  add(add_export_brdf_command);
 
   try {
     app.parse(argc, argv);

@@ -40,14 +40,17 @@ static_assert(offsetof(FrameUniforms, counts) == 96);
 static_assert(offsetof(FrameUniforms, lights) == 112);
 static_assert(sizeof(FrameUniforms) == 112 + 64 * kMaxLights);
 
-// binding 1, storage, std430: one per scene material, holding the lobe of its (model, n) coefficient set.
+// binding 1, storage, std430: one per scene material, holding the lobe (or the BRDF parameters) of its (model, n)
+// coefficient set.
 struct alignas(16) Material {
     float base_color[4];    // rgb linear base colour; a = specular scale (1, or (n+2)/2 with --normalize)
     gpu::LobeParams lobe;   // FcombLobe
+    float brdf[4];          // cook_torrance: alpha^2, F0, 0, 0; low_abc: A, B, C, F0; 0 for the lobe models
 };
 static_assert(offsetof(Material, base_color) == 0);
 static_assert(offsetof(Material, lobe) == 16);
-static_assert(sizeof(Material) == 64);
+static_assert(offsetof(Material, brdf) == 64);
+static_assert(sizeof(Material) == 80);
 
 // binding 2, storage, std430: one per draw instance.
 struct alignas(16) Draw {

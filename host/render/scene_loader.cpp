@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <set>
@@ -37,9 +38,52 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
 
 bool is_binary_gltf(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
-    std::array<char, 4> magic{};
-    in.read(magic.data(), 4);
-    return in && std::string_view(magic.data(), 4) == "glTF";
+    std::array<char, 8> header{};
+    in.read(header.data(), 8);
+    if (!in || std::string_view(header.data(), 4) != "glTF") return false;
+    // tinygltf does not check the container version; the binary layout read here is version 2's.
+    uint32_t version = 0;
+    std::memcpy(&version, header.data() + 4, 4);
+    if (version != 2) {
+        throw InputError(fmt::format("malformed glTF {}: .glb container version {}, not 2", path.string(), version));
+    }
+    return true;
+}
+
+// External files (buffers, images) are read only if they are regular files inside the scene's folder (after
+// resolving "..", percent-encoding -- tinygltf decodes it first -- and symbolic links): a URI such as
+// "../../etc/passwd", an absolute path, a link out of the folder or a device file is refused. The scene file itself
+// is always allowed. tinygltf also looks relative to the working directory; the same rule applies there.
+struct FolderJail {
+    std::filesystem::path root;   // canonical folder of the scene
+    std::filesystem::path scene;  // canonical scene file
+};
+
+bool file_exists_any(const std::string& path, void*) {
+    std::error_code ec;
+    return std::filesystem::exists(path, ec);  // existing but refused files fail in read_inside, with a reason
+}
+
+bool read_inside(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    const auto& jail = *static_cast<const FolderJail*>(user);
+    std::error_code ec;
+    const std::filesystem::path real = std::filesystem::weakly_canonical(path, ec);
+    if (ec) {
+        if (err) *err += "cannot resolve the path";
+        return false;
+    }
+    if (real != jail.scene) {
+        const std::filesystem::path rel = real.lexically_relative(jail.root);
+        if (rel.empty() || rel.is_absolute() || *rel.begin() == "..") {
+            if (err) *err += "refused: outside the scene's folder " + jail.root.string();
+            return false;
+        }
+        if (!std::filesystem::is_regular_file(real, ec)) {
+            if (err) *err += "refused: not a regular file";
+            return false;
+        }
+    }
+    return tinygltf::ReadWholeFile(out, err, path, nullptr);
 }
 
 tinygltf::Model parse_file(const std::filesystem::path& path) {
@@ -50,6 +94,11 @@ tinygltf::Model parse_file(const std::filesystem::path& path) {
     }
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(skip_image, nullptr);
+    FolderJail jail;
+    jail.scene = std::filesystem::weakly_canonical(path, ec);
+    if (!ec) jail.root = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec).parent_path(), ec);
+    if (ec) throw InputError(fmt::format("cannot read scene {}: {}", path.string(), ec.message()));
+    loader.SetFsCallbacks({file_exists_any, tinygltf::ExpandFilePath, read_inside, tinygltf::WriteWholeFile, &jail});
     tinygltf::Model model;
     std::string err;
     std::string warn;
@@ -213,6 +262,11 @@ public:
         }
         if (depth > kMaxNodeDepth) throw InputError(fmt::format("node hierarchy deeper than {}", kMaxNodeDepth));
         if (!path.insert(index).second) throw InputError(fmt::format("node {} is its own ancestor (cycle)", index));
+        // glTF nodes form disjoint strict trees. A node reached twice (two parents, or listed twice) would be drawn
+        // once per path, and a chain of nodes that each list the next one twice has 2^depth paths.
+        if (!visited_.insert(index).second) {
+            throw InputError(fmt::format("node {} has more than one parent (glTF nodes must form strict trees)", index));
+        }
         const auto i = static_cast<std::size_t>(index);
         const tinygltf::Node& node = model_.nodes[i];
         const glm::dmat4 world = parent * local_matrix(node, i);
@@ -341,6 +395,7 @@ private:
     Scene& scene_;
     std::map<std::pair<std::size_t, std::size_t>, uint32_t> primitive_index_;
     std::map<int, uint32_t> material_index_;
+    std::set<int> visited_;
 };
 
 std::vector<int> root_nodes(const tinygltf::Model& model) {

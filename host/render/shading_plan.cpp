@@ -39,8 +39,12 @@ ShadingPlan plan_shading(const Scene& scene, const ShadingOptions& o) {
         g.base_color[0] = m.base_color.r;
         g.base_color[1] = m.base_color.g;
         g.base_color[2] = m.base_color.b;
-        g.base_color[3] = o.normalize ? static_cast<float>((n.n + 2.0) / 2.0) : 1.0f;
-        g.lobe = plan.sets[set_index].params;
+        const CoefficientSet& set = plan.sets[set_index];
+        // Lobes: 1 or (n + 2) / 2; the physically based models: their mirror-configuration match
+        // (shading_model.hpp).
+        g.base_color[3] = static_cast<float>(o.normalize ? set.specular_scale_normalized : set.specular_scale);
+        g.lobe = set.params;
+        for (int k = 0; k < 4; ++k) g.brdf[k] = set.brdf_params[static_cast<std::size_t>(k)];
         plan.gpu.push_back(g);
     }
     std::sort(plan.pipelines.begin(), plan.pipelines.end());

@@ -28,6 +28,8 @@ layout(std140, set = 0, binding = 0) uniform Frame {
 struct RenderMaterial {
   vec4 base_color;  // rgb; a = specular scale
   FcombLobe lobe;
+  vec4 brdf;        // the physically based models' parameters (fcomb/brdf.glsl): Cook-Torrance (alpha^2, F0, 0, 0),
+                    // Löw ABC (A, B, C, F0); zero for the lobe models
 };
 
 layout(std430, set = 0, binding = 1) readonly buffer Materials {

@@ -6,9 +6,14 @@
 // s = 1 (white, unnormalised) or (n + 2) / 2 with --normalize (making s / pi the (n + 2) / (2 pi) factor). The /pi
 // on both terms reads glTF light intensities as physical illuminance, so a light of intensity pi gives a white
 // Lambert surface facing it radiance 1 and an unnormalised highlight peak of 1.
+// The physically based models (FCOMB_MODEL_COOK_TORRANCE, FCOMB_MODEL_LOW_ABC; fcomb/brdf.glsl) replace F(c) by
+// f(L, V) (N.L), the BRDF times the cosine, with s chosen on the host so that at the mirror configuration
+// L = V = N the term equals the Blinn-Phong one it is compared with: 1 unnormalised, (n + 2) / 2 c^n's peak
+// normalised (host/render/shading_model.hpp, specular_scale).
 #version 450
 #extension GL_GOOGLE_include_directive : require
 
+#include "fcomb/brdf.glsl"
 #include "fcomb/fcomb.glsl"
 #include "render_layout.glsl"
 
@@ -66,15 +71,21 @@ void main() {
     light_at(frame.lights[i], v_world, L, E);
     float NdotL = dot(N, L);
     if (NdotL > 0.0) {
-      float c;
-      if (FCOMB_MODEL == FCOMB_MODEL_PHONG) {
-        c = fcomb_phong_cosine(N, L, V);
+      float specular;
+      if (fcomb_is_brdf_model(FCOMB_MODEL)) {
+        // Physically based models: the full BRDF times N.L, scaled by s (host/render/shading_model.hpp).
+        specular = fcomb_brdf_specular(FCOMB_MODEL, N, L, V, m.brdf) * NdotL * m.base_color.a;
       } else {
-        vec3 h = L + V;
-        float h2 = dot(h, h);
-        c = h2 > 1e-20 ? dot(N, h) * inversesqrt(h2) : 0.0;  // L = -V: no half vector, no highlight
+        float c;
+        if (FCOMB_MODEL == FCOMB_MODEL_PHONG) {
+          c = fcomb_phong_cosine(N, L, V);
+        } else {
+          vec3 h = L + V;
+          float h2 = dot(h, h);
+          c = h2 > 1e-20 ? dot(N, h) * inversesqrt(h2) : 0.0;  // L = -V: no half vector, no highlight
+        }
+        specular = fcomb_specular(FCOMB_MODEL, c, m.lobe) * m.base_color.a;
       }
-      float specular = fcomb_specular(FCOMB_MODEL, c, m.lobe) * m.base_color.a;
       color += E * ((base * NdotL + vec3(specular)) * kInvPi);
     }
   }

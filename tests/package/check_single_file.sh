@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# The generated single files compile without any include path: fcomb.glsl as Vulkan GLSL 450 and as GLSL ES 3.10
+# (wrapped in a compute shader that declares #version and precision), fcomb_f16.glsl as Vulkan GLSL 450 with the
+# float16 extension, and both together in one shader (the kept include guards). They hold no #version, #include
+# or #extension, and every function of the library files.
+# usage: check_single_file.sh GLSLANG_VALIDATOR fcomb.glsl fcomb_f16.glsl LIBRARY_INCLUDE_DIR
+set -u
+glslang=$1
+single=$2
+single16=$3
+library=$4
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+check() {  # check NAME COMMAND...
+  local name=$1
+  shift
+  if "$@" >"$tmp/log" 2>&1; then passed=$((passed + 1)); else echo "FAIL: $name"; cat "$tmp/log"; failed=$((failed + 1)); fi
+}
+for f in "$single" "$single16"; do
+  if grep -nE '^\s*#\s*(version|include|extension)' "$f"; then echo "FAIL: $f has #version, #include or #extension"; failed=$((failed + 1)); fi
+done
+# Every function defined in the library is in the single files.
+for fn in $(grep -hoE '^(float|float16_t|vec4|FcombLobe16) fcomb_\w+' "$library"/fcomb/*.glsl | awk '{print $2}' | sort -u); do
+  if ! grep -qE "^\S+ $fn\(" "$single" "$single16"; then echo "FAIL: $fn missing from the single files"; failed=$((failed + 1)); fi
+done
+
+body='layout(local_size_x = 64) in;
+layout(std140, binding = 0) uniform Materials { FcombLobe lobes[4]; };
+layout(std430, binding = 1) buffer Data { float data[]; };
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  FcombLobe l = lobes[i & 3u];
+  float r = 0.0;
+  for (int m = 0; m <= FCOMB_MODEL_F_COMB_MINIMAX; ++m) r += fcomb_specular(m, data[i], l);
+  data[i] = r;
+}'
+{ printf '#version 450\n'; cat "$single"; printf '%s\n' "$body"; } >"$tmp/vk.comp"
+check "fcomb.glsl as Vulkan GLSL 450" "$glslang" -V --target-env vulkan1.1 -o "$tmp/vk.spv" "$tmp/vk.comp"
+{ printf '#version 310 es\nprecision highp float;\nprecision highp int;\n'; cat "$single"; printf '%s\n' "$body"; } >"$tmp/es.comp"
+check "fcomb.glsl as GLSL ES 3.10" "$glslang" "$tmp/es.comp"
+check "fcomb.glsl as GLSL ES 3.10 (SPIR-V)" "$glslang" -V -o "$tmp/es.spv" "$tmp/es.comp"
+
+body16='layout(local_size_x = 64) in;
+layout(std140, binding = 0) uniform Materials { FcombLobe lobes[4]; };
+layout(std430, binding = 1) buffer Data { float data[]; };
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  FcombLobe16 l = fcomb_lobe16(lobes[i & 3u]);
+  data[i] = float(fcomb_f_comb_f16(float16_t(data[i]), l) + fcomb_f_kv_f16(float16_t(data[i]), l.shape.x));
+}'
+{ printf '#version 450\n#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n'; cat "$single16"; printf '%s\n' "$body16"; } >"$tmp/f16.comp"
+check "fcomb_f16.glsl as Vulkan GLSL 450" "$glslang" -V --target-env vulkan1.1 -o "$tmp/f16.spv" "$tmp/f16.comp"
+{ printf '#version 450\n#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n'; cat "$single" "$single16" "$single"; printf '%s\n' "$body16"; } >"$tmp/both.comp"
+check "fcomb.glsl + fcomb_f16.glsl + fcomb.glsl in one shader" "$glslang" -V --target-env vulkan1.1 -o "$tmp/both.spv" "$tmp/both.comp"
+echo "glsl single file: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

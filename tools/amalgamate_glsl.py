@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""Single-file build of the fcomb GLSL pack: every #include "..." inlined once, in include order.
+
+usage: amalgamate_glsl.py --include-dir DIR --output OUT [--depfile DEP] [--version V] ENTRY...
+
+ENTRY is a path below DIR (e.g. fcomb/fcomb.glsl). Quoted includes are resolved as glslang's
+GL_GOOGLE_include_directive does: beside the including file first, then in DIR. A file is inlined the first time
+it is included and replaced by a comment afterwards. That is what its include guard would do, and the script
+checks that every file has one (#ifndef X / #define X first, #endif last), so the once-rule and the
+preprocessor agree. The guards are kept in the output, so this single file can be combined with the library's
+own files or with another single file (fcomb.glsl + fcomb_f16.glsl) in one shader.
+
+The output has no #version, no #include and no #extension: the including shader declares those (and, for GLSL
+ES, its precision). A library file with a #version, an angle-bracket include or an unresolvable include is an
+error (exit 2). With --depfile a Make-style dependency file is written for the build system. The output and the
+depfile are written to a temporary file and renamed into place.
+"""
+import argparse
+import os
+import re
+import sys
+import textwrap
+
+INCLUDE = re.compile(r'^\s*#\s*include\s+(["<])([^">]+)[">]\s*(//.*)?$')
+DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(\S*)")
+
+
+class AmalgamateError(Exception):
+    pass
+
+
+def check_guard(path, lines):
+    """The first directive must be #ifndef X, the second #define X, the last #endif."""
+    directives = [(i, m.group(1), m.group(2)) for i, line in enumerate(lines) if (m := DIRECTIVE.match(line))]
+    if len(directives) < 3:
+        raise AmalgamateError(f"{path}: no include guard")
+    (_, d0, g0), (_, d1, g1), (_, dl, _) = directives[0], directives[1], directives[-1]
+    if d0 != "ifndef" or d1 != "define" or g0 != g1 or dl != "endif":
+        raise AmalgamateError(f"{path}: no include guard (#ifndef X / #define X first, #endif last)")
+    for _, d, _ in directives:
+        if d == "version":
+            raise AmalgamateError(f"{path}: library files carry no #version")
+    return g0
+
+
+class Amalgamator:
+    def __init__(self, include_dir):
+        self.include_dir = os.path.abspath(include_dir)
+        self.seen = set()
+        self.order = []  # files in the order they were inlined (paths relative to the include dir)
+        self.guards = {}
+
+    def rel(self, path):
+        return os.path.relpath(path, self.include_dir)
+
+    def resolve(self, name, including_dir):
+        for base in (including_dir, self.include_dir):
+            candidate = os.path.normpath(os.path.join(base, name))
+            if os.path.isfile(candidate):
+                return os.path.realpath(candidate)
+        raise AmalgamateError(f'cannot resolve #include "{name}" (from {self.rel(including_dir) or "."})')
+
+    def inline(self, path, out):
+        if path in self.seen:
+            out.append(f"// (already inlined: {self.rel(path)})\n")
+            return
+        self.seen.add(path)
+        self.order.append(self.rel(path))
+        with open(path, encoding="utf-8") as f:
+            lines = f.read().splitlines()
+        guard = check_guard(self.rel(path), lines)
+        if guard in self.guards.values():
+            raise AmalgamateError(f"{self.rel(path)}: include guard {guard} is also used by another file")
+        self.guards[path] = guard
+        out.append(f"// ---- begin {self.rel(path)} ----\n")
+        for line in lines:
+            m = INCLUDE.match(line)
+            if m:
+                if m.group(1) == "<":
+                    raise AmalgamateError(f"{self.rel(path)}: angle-bracket include <{m.group(2)}>")
+                self.inline(self.resolve(m.group(2), os.path.dirname(path)), out)
+            else:
+                out.append(line.rstrip() + "\n")
+        out.append(f"// ---- end {self.rel(path)} ----\n")
+
+
+def write_atomically(path, text):
+    tmp = f"{path}.tmp{os.getpid()}"
+    with open(tmp, "w", encoding="utf-8", newline="\n") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--include-dir", required=True)
+    ap.add_argument("--output", required=True)
+    ap.add_argument("--depfile")
+    ap.add_argument("--version", default="")
+    ap.add_argument("entries", nargs="+")
+    a = ap.parse_args()
+    try:
+        am = Amalgamator(a.include_dir)
+        body = []
+        for entry in a.entries:
+            am.inline(am.resolve(entry, am.include_dir), body)
+    except (AmalgamateError, OSError) as e:
+        print(f"amalgamate_glsl: error: {e}", file=sys.stderr)
+        return 2
+    name = os.path.basename(a.output)
+    version = f" {a.version}" if a.version else ""
+    header = [
+        f"// {name}: single-file build of the fcomb{version} GLSL pack ({', '.join(a.entries)} with every include\n",
+        "// inlined once). Generated by tools/amalgamate_glsl.py at build time; do not edit, edit the library files.\n",
+        "// No #version, no #extension, no bindings: declare them in the including shader (on GLSL ES also\n",
+        "// `precision highp float;`). Include guards are kept, so it combines with the library files and with the\n",
+        "// other single file in one shader. Documentation: docs/engine-integration.md.\n",
+    ]
+    header += [f"// {line}\n" for line in textwrap.wrap("Sources, in order: " + ", ".join(am.order), 110)]
+    header.append("\n")
+    os.makedirs(os.path.dirname(os.path.abspath(a.output)), exist_ok=True)
+    write_atomically(a.output, "".join(header + body))
+    if a.depfile:
+        inputs = [os.path.join(am.include_dir, f) for f in am.order]
+        dep = a.output.replace(" ", "\\ ") + ": " + " \\\n  ".join(p.replace(" ", "\\ ") for p in inputs) + "\n"
+        write_atomically(a.depfile, dep)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
