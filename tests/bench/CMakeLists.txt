@@ -6,3 +6,4 @@ gtest_discover_tests(fcomb_bench_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300
 )
+target_include_directories(fcomb_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

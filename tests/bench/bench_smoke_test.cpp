@@ -2,6 +2,8 @@
 // is asserted (benchmarks are not tests).
 #include <gtest/gtest.h>
 
+#include "lavapipe_fixture.hpp"
+
 #include <cmath>
 #include <memory>
 
@@ -16,27 +18,7 @@
 namespace fcomb::bench {
 namespace {
 
-class BenchSmoke : public ::testing::Test {
- protected:
-  void SetUp() override {
-    vk::InstanceOptions io;
-    io.validation = true;
-    io.synchronization_validation = true;
-    instance_ = std::make_unique<vk::Instance>(io);
-    vk::DeviceOptions d;
-    d.selector = "llvmpipe";
-    d.features.shader_float16 = true;
-    device_ = std::make_unique<vk::Device>(*instance_, d);
-  }
-  void TearDown() override {
-    auto log = instance_->shared_log();
-    device_.reset();
-    instance_.reset();
-    EXPECT_EQ(log->count(), 0u) << log->summary();
-  }
-  std::unique_ptr<vk::Instance> instance_;
-  std::unique_ptr<vk::Device> device_;
-};
+using BenchSmoke = test::LavapipeTest;
 
 TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
   ThroughputOptions o;

@@ -15,3 +15,4 @@ gtest_discover_tests(fcomb_conform_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600
 )
+target_include_directories(fcomb_conform_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

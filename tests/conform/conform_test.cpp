@@ -1,6 +1,8 @@
 // The conformance harness on lavapipe with validation on: it passes the real kernels and fails wrong ones.
 #include <gtest/gtest.h>
 
+#include "lavapipe_fixture.hpp"
+
 #include <cmath>
 #include <memory>
 
@@ -15,24 +17,8 @@
 namespace fcomb::conform {
 namespace {
 
-class Conform : public ::testing::Test {
+class Conform : public test::LavapipeTest {
  protected:
-  void SetUp() override {
-    vk::InstanceOptions io;
-    io.validation = true;
-    io.synchronization_validation = true;
-    instance_ = std::make_unique<vk::Instance>(io);
-    vk::DeviceOptions dopt;
-    dopt.selector = "llvmpipe";
-    dopt.features.shader_float16 = true;
-    device_ = std::make_unique<vk::Device>(*instance_, dopt);
-  }
-  void TearDown() override {
-    auto log = instance_->shared_log();
-    device_.reset();
-    instance_.reset();
-    EXPECT_EQ(log->count(), 0u) << log->summary();
-  }
   static ConformOptions small(std::vector<std::string> variants) {
     ConformOptions o;
     o.cosine_count = 1024;
@@ -43,8 +29,6 @@ class Conform : public ::testing::Test {
   static std::vector<uint32_t> kernel(const char* name) {
     return vk::load_spirv(std::filesystem::path(FCOMB_CONFORM_TEST_SPIRV_DIR) / name);
   }
-  std::unique_ptr<vk::Instance> instance_;
-  std::unique_ptr<vk::Device> device_;
 };
 
 // The full default grid, every variant: what `fcomb conform` runs.
