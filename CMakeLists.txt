@@ -36,6 +36,7 @@ if(FCOMB_BUILD_TESTS)
     MESA_SHADER_CACHE_DISABLE=true
     NODEVICE_SELECT=1
   )
+  include(${PROJECT_SOURCE_DIR}/cmake/FcombVulkanTests.cmake)
   add_subdirectory(tests)
   add_subdirectory(tests/bench)
 endif()

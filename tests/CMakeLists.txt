@@ -63,5 +63,4 @@ endif()
 # fcomb render --model cook_torrance / low_abc on lavapipe with validation: highlight position, CPU reference, no NaN.
 add_executable(fcomb_pbr_render_tests render/pbr_render_test.cpp)
 target_link_libraries(fcomb_pbr_render_tests PRIVATE fcomb_render fcomb_render_test_scenes GTest::gtest_main)
-gtest_discover_tests(fcomb_pbr_render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
-                     PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300)
+fcomb_discover_vulkan_tests(fcomb_pbr_render_tests PREFIX "render." TIMEOUT 300)

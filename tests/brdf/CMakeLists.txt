@@ -8,8 +8,4 @@ add_test(NAME brdf_export_format COMMAND ${FCOMB_PYTHON} ${CMAKE_CURRENT_SOURCE_
 add_executable(fcomb_brdf_tests brdf_precision_test.cpp)
 target_link_libraries(fcomb_brdf_tests PRIVATE fcomb_export fcomb::vk fmt::fmt GTest::gtest_main)
 target_compile_definitions(fcomb_brdf_tests PRIVATE FCOMB_GLSLC="${GLSLC}" FCOMB_SPIRV_VAL="${SPIRV_VAL}")
-gtest_discover_tests(fcomb_brdf_tests
-  TEST_PREFIX "brdf."
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300
-)
+fcomb_discover_vulkan_tests(fcomb_brdf_tests PREFIX "brdf." TIMEOUT 300)

@@ -10,9 +10,5 @@ add_executable(fcomb_conform_tests conform_test.cpp)
 add_dependencies(fcomb_conform_tests fcomb_conform_test_shaders)
 target_link_libraries(fcomb_conform_tests PRIVATE fcomb_conform GTest::gtest_main)
 target_compile_definitions(fcomb_conform_tests PRIVATE FCOMB_CONFORM_TEST_SPIRV_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
-gtest_discover_tests(fcomb_conform_tests
-  TEST_PREFIX "conform."
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600
-)
+fcomb_discover_vulkan_tests(fcomb_conform_tests PREFIX "conform." TIMEOUT 600)
 target_include_directories(fcomb_conform_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

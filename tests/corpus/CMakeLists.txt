@@ -1,9 +1,7 @@
 # Reliability (issue 7): the malformed-scene corpus through `fcomb render`, bad numbers on every subcommand, and
 # render + conform repeated 50 times in one process (no leaked memory or Vulkan objects).
-include(GoogleTest)
-
 # Under AddressSanitizer (the asan preset) `ulimit -v` cannot be used: ASan reserves terabytes of shadow address
-# space. ASan's allocator then bounds memory instead (allocator_may_return_null=0: a huge allocation aborts).
+# space. There an out-of-memory or oversized allocation is an ASan abort, which the exit-code checks catch.
 set(_fcomb_vm_flag "")
 if(CMAKE_CXX_FLAGS MATCHES "fsanitize=[^ ]*address")
   set(_fcomb_vm_flag --no-vm-limit)
@@ -20,11 +18,13 @@ set_tests_properties(cli_numbers PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" L
 add_executable(fcomb_repeat_tests repeat_test.cpp)
 target_link_libraries(fcomb_repeat_tests PRIVATE fcomb_render fcomb_conform fcomb_render_test_scenes GTest::gtest_main)
 target_include_directories(fcomb_repeat_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
-gtest_discover_tests(fcomb_repeat_tests
-  TEST_PREFIX "repeat."
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS "vulkan;reliability" TIMEOUT 900
-)
+# Two explicit tests rather than gtest_discover_tests: CMake 3.25's discovery flattens list-valued PROPERTIES, so
+# ENVIRONMENT "${FCOMB_VK_TEST_ENV}" would keep only its first entry and LABELS would be mangled.
+foreach(_case RenderAndConform50TimesOnOneDevice WholeSession50Times)
+  add_test(NAME repeat.Repeat.${_case} COMMAND fcomb_repeat_tests --gtest_filter=Repeat.${_case})
+  set_tests_properties(repeat.Repeat.${_case} PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}"
+                       LABELS "vulkan;reliability" TIMEOUT 900)
+endforeach()
 
 # The asan test preset preloads this (LD_PRELOAD) so driver modules stay loaded for LeakSanitizer's symbolizer.
 if(_fcomb_vm_flag)

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -25,9 +26,20 @@
 namespace fcomb {
 namespace {
 
-constexpr int kRounds = 50;
 constexpr int kWarmup = 10;                        // rounds before the baseline sample (allocator, driver caches)
-constexpr double kMaxGrowthMiB = 64.0;             // generous: allocator noise is < 5 MiB here
+#if defined(__SANITIZE_ADDRESS__)
+// Under ASan freed blocks sit in its quarantine (256 MiB by default) before reuse, so RSS climbs for a while
+// whatever the program does; LeakSanitizer at exit is the precise leak check there.
+constexpr double kMaxGrowthMiB = 512.0;
+#else
+constexpr double kMaxGrowthMiB = 64.0;             // generous: measured growth is 2-10 MiB over 40 rounds
+#endif
+// 50 rounds; FCOMB_REPEAT_ROUNDS=N runs more (by hand, to see whether growth is linear or levels off).
+const int kRounds = [] {
+    const char* s = std::getenv("FCOMB_REPEAT_ROUNDS");
+    const int n = s ? std::atoi(s) : 50;
+    return n > kWarmup ? n : 50;
+}();
 constexpr uint32_t kSize = 256;
 
 double rss_mib() {

@@ -15,11 +15,7 @@ add_executable(fcomb_render_tests
   image_tools_test.cpp
 )
 target_link_libraries(fcomb_render_tests PRIVATE fcomb_render fcomb_render_test_scenes GTest::gtest_main)
-gtest_discover_tests(fcomb_render_tests
-  TEST_PREFIX "render."
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300
-)
+fcomb_discover_vulkan_tests(fcomb_render_tests PREFIX "render." TIMEOUT 300)
 
 # The render and compare commands end to end: exit codes, one-line errors, determinism, compare outputs.
 add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:fcomb>

@@ -23,8 +23,4 @@ add_dependencies(fcomb_vk_tests fcomb_vk_test_shaders)
 target_link_libraries(fcomb_vk_tests PRIVATE fcomb::vk GTest::gtest_main)
 target_compile_definitions(fcomb_vk_tests PRIVATE FCOMB_VK_TEST_SPIRV_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
 
-gtest_discover_tests(fcomb_vk_tests
-  TEST_PREFIX "vk."
-  DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300
-)
+fcomb_discover_vulkan_tests(fcomb_vk_tests PREFIX "vk." TIMEOUT 300)
