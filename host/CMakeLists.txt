@@ -86,6 +86,11 @@ target_link_libraries(fcomb_render PUBLIC fcomb_models fcomb_analysis fcomb::vk 
 add_library(fcomb_render_cli STATIC render/cli_options.cpp)
 target_link_libraries(fcomb_render_cli PUBLIC fcomb_render CLI11::CLI11)
 
+# Staged, all-or-nothing result files (every subcommand's outputs); its own library so it is unit-tested.
+add_library(fcomb_outputs STATIC cli/output_files.cpp)
+target_include_directories(fcomb_outputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fcomb_outputs PRIVATE fmt::fmt)
+
 add_executable(fcomb
   cli/main.cpp
   cli/cmd_coeffs.cpp
@@ -94,10 +99,10 @@ add_executable(fcomb
   cli/cmd_devices.cpp
   cli/cmd_render.cpp
   cli/cmd_compare.cpp
-  cli/output_files.cpp
+  cli/render_setup.cpp
   cli/vulkan_session.cpp
 )
-target_link_libraries(fcomb PRIVATE fcomb_analysis fcomb_conform fcomb_render_cli CLI11::CLI11)
+target_link_libraries(fcomb PRIVATE fcomb_analysis fcomb_conform fcomb_render_cli fcomb_outputs CLI11::CLI11)
 # The one executable lives at build/fcomb so the README's commands stay short.
 set_target_properties(fcomb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -16,6 +16,11 @@ set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-c
 target_compile_definitions(fcomb_host_tests PRIVATE FCOMB_REPORT_BENCH_JSON="${PROJECT_SOURCE_DIR}/report/data/bench.json")
 gtest_discover_tests(fcomb_host_tests DISCOVERY_TIMEOUT 60)
 
+# Staged outputs: a run's result files appear together or not at all (issue 7).
+add_executable(fcomb_output_tests output_files_test.cpp)
+target_link_libraries(fcomb_output_tests PRIVATE fcomb_outputs GTest::gtest_main)
+gtest_discover_tests(fcomb_output_tests DISCOVERY_TIMEOUT 60)
+
 # The scenes in assets/ are exactly what their generators in tools/ produce, and structurally valid glTF.
 add_test(NAME assets COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/assets/check_assets.py)
 

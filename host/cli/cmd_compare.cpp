@@ -1,7 +1,6 @@
 // `fcomb compare`: one scene rendered once per model (shared geometry, Vulkan session and renderer; one pipeline per
 // model), each image written, error heatmaps and metrics against exact Blinn-Phong, and a labelled contact sheet.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <memory>
 
@@ -11,7 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/output_files.hpp"
-#include "cli/vulkan_session.hpp"
+#include "cli/render_setup.hpp"
 #include "render/cli_options.hpp"
 #include "render/contact_sheet.hpp"
 #include "render/heatmap.hpp"
@@ -25,9 +24,6 @@
 
 namespace fcomb::cli {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 constexpr const char* kReference = "blinn_phong";
 
@@ -86,6 +82,14 @@ int run(const CompareCliOptions& o) {
   // Progress lines start only once every input is known to be good: errors stay the one line the CLI promises.
   const render::Scene scene = render::load_scene(c.scene);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "fcomb compare: warning: %s\n", w.c_str());
+  // Every file of the comparison appears together or not at all. The ones named up front are staged now, so an
+  // unwritable folder or --json fails before the renders (and before any progress line).
+  const std::filesystem::path dir = o.out;
+  // Named by scene, so several scenes can share one output folder (the main job renders Teapot and Robot there).
+  const std::string metrics_file = fmt::format("{}_metrics", scene.name);
+  StagedOutputs outputs;
+  outputs.stage(dir / (metrics_file + ".json"));
+  if (!c.json_path.empty()) outputs.stage(c.json_path);
   std::vector<ModelRun> runs;
   for (const auto& m : models) {
     render::ShadingOptions shading;
@@ -99,15 +103,9 @@ int run(const CompareCliOptions& o) {
     if (c.verbose) std::fputs(render::describe_plan(scene, runs.back().plan).c_str(), stderr);
   }
 
-  VulkanSession session = open_session(c.device, c.validation);
-  const vk::Device& device = *session.device;
-  if (!device.queue_has_graphics()) {
-    throw DeviceSetupError(fmt::format("device '{}' has no graphics queue", device.info().name));
-  }
-  render::check_image_size(device, c.width, c.height);
-  const render::TargetFormats formats = render::choose_formats(device);
-  const VkSampleCountFlagBits samples = render::choose_samples(device, formats, render::requested_samples(c));
-  render::check_target_memory(device, formats, c.width, c.height, samples);
+  const RenderSession session = open_render_session(c);
+  const vk::Device& device = session.device();
+  const VkSampleCountFlagBits samples = session.samples;
   const render::PreparedFrame frame = render::prepare_frame(scene, frame_options);
   render::Renderer renderer(device, scene, c.width, c.height, samples);
   std::fprintf(stderr, "fcomb compare: %s (%zu instances, %zu materials) on %s, %ux%u, %ux MSAA, %zu models\n",
@@ -129,7 +127,6 @@ int run(const CompareCliOptions& o) {
   }
   device.wait_idle();
 
-  const std::filesystem::path dir = o.out;
   const render::FloatImage& ref = runs.front().image;
   double scale = 0.0;
   for (ModelRun& r : runs) {
@@ -142,14 +139,14 @@ int run(const CompareCliOptions& o) {
   std::vector<render::SheetColumn> columns;
   for (ModelRun& r : runs) {
     r.image_file = fmt::format("{}_{}.png", scene.name, r.model.name);
-    render::write_image(dir / r.image_file, r.image);
+    render::write_image_to(outputs.stage(dir / r.image_file), render::ImageFormat::png, r.image);
     render::SheetColumn col{fmt::format("{} {}", r.model.name, n_label(r.plan)), r.image, std::nullopt, ""};
     if (!(r.model == reference)) {
       const auto diff = render::max_channel_difference(r.image, ref);
       render::Rgb8Image heat = render::heatmap(diff, r.image.width, r.image.height, scale,
                                                "|" + r.model.name + " - blinn_phong| max channel");
       r.heatmap_file = fmt::format("{}_{}_diff.png", scene.name, r.model.name);
-      render::write_png(dir / r.heatmap_file, heat);
+      render::write_png_to(outputs.stage(dir / r.heatmap_file), heat);
       col.heatmap = std::move(heat);
       col.heatmap_label = fmt::format("max {} psnr {}", render::short_number(r.metrics.max_abs),
                                       psnr_text(r.metrics.psnr_db));
@@ -157,7 +154,7 @@ int run(const CompareCliOptions& o) {
     columns.push_back(std::move(col));
   }
   const std::string sheet_file = fmt::format("{}_contact_sheet.png", scene.name);
-  render::write_png(dir / sheet_file,
+  render::write_png_to(outputs.stage(dir / sheet_file),
                     render::contact_sheet(columns, fmt::format("{}: specular models vs exact blinn_phong, heatmap "
                                                                "scale 0..{}",
                                                                scene.name, render::short_number(scale))));
@@ -188,7 +185,7 @@ int run(const CompareCliOptions& o) {
                   {"pipeline_ms", r.timings.pipelines_ms}});
   }
   std::fputs(table.c_str(), stdout);
-  const std::size_t messages = session.validation_messages();
+  const std::size_t messages = session.vulkan.validation_messages();
   nlohmann::json j;
   j["scene"] = render::scene_json(scene);
   j["scene"]["path"] = c.scene;
@@ -211,11 +208,10 @@ int run(const CompareCliOptions& o) {
   j["validation"] = c.validation;
   j["validation_messages"] = messages;
   j["total_ms"] = ms_since(total_start);
-  // Named by scene, so several scenes can share one output folder (the main job renders Teapot and Robot there).
-  const std::string metrics_file = fmt::format("{}_metrics", scene.name);
-  write_file_atomically(dir / (metrics_file + ".json"), j.dump(2) + "\n");
-  write_file_atomically(dir / (metrics_file + ".md"), table);
-  if (!c.json_path.empty()) write_file_atomically(c.json_path, j.dump(2) + "\n");
+  outputs.write_text(dir / (metrics_file + ".json"), j.dump(2) + "\n");
+  outputs.write_text(dir / (metrics_file + ".md"), table);
+  if (!c.json_path.empty()) outputs.write_text(c.json_path, j.dump(2) + "\n");
+  outputs.commit();
   std::fprintf(stderr, "fcomb compare: wrote %zu images, %zu heatmaps, %s and %s.json to %s (%.0f ms)\n",
                runs.size(), runs.size() - 1, sheet_file.c_str(), metrics_file.c_str(), dir.string().c_str(),
                ms_since(total_start));
@@ -241,17 +237,7 @@ Command add_compare_command(CLI::App& app) {
   o->heatmap_scale_opt = sub->add_option("--heatmap-scale", o->heatmap_scale,
                                          "difference shown at the top of the heatmap ramp (default: the largest "
                                          "max abs difference of all models)");
-  return [o] {
-    try {
-      return run(*o);
-    } catch (const render::InputError& e) {
-      std::fprintf(stderr, "fcomb: error: %s\n", e.what());
-      return kExitBadInput;
-    } catch (const render::ImageWriteError& e) {
-      std::fprintf(stderr, "fcomb: error: %s\n", e.what());
-      return kExitBadInput;
-    }
-  };
+  return [o] { return run_render_command([&] { return run(*o); }); };
 }
 
 }  // namespace fcomb::cli

@@ -70,9 +70,12 @@ Command add_conform_command(CLI::App& app) {
   sub->add_option("--json", o->json_path, "write the full report as JSON");
   sub->add_option("--source", o->source, "coefficient source for models that have it (default exact)");
   sub->add_option("--variant", o->variants, "variant to run (repeatable; default all), e.g. f_comb, f_comb_f16");
-  sub->add_option("--cosines", o->cosines, "cosine samples (default 4096, plus the hard inputs)");
-  sub->add_option("--shininess", o->shininess, "shininess samples over [1, 10000] (default 64, plus the hard ones)");
-  sub->add_option("--worst", o->worst, "offending inputs listed per variant (default 5)");
+  sub->add_option("--cosines", o->cosines, "cosine samples (default 4096, plus the hard inputs)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--shininess", o->shininess, "shininess samples over [1, 10000] (default 64, plus the hard ones)")
+      ->check(CLI::NonNegativeNumber);
+  // CLI11 2.3 reads "-1" into a size_t by wrapping it to SIZE_MAX; the validator sees the text first.
+  sub->add_option("--worst", o->worst, "offending inputs listed per variant (default 5)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--validation", o->validation, "enable the Vulkan validation layers; any message fails the run");
   return [o] { return run(*o); };
 }

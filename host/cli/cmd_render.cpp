@@ -1,6 +1,5 @@
 // `fcomb render`: one glTF scene, one image (PNG 8-bit sRGB or EXR float linear), shaded with one fcomb specular
 // model per material through a Vulkan graphics pipeline specialised for that model.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -11,7 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/output_files.hpp"
-#include "cli/vulkan_session.hpp"
+#include "cli/render_setup.hpp"
 #include "render/cli_options.hpp"
 #include "render/image_output.hpp"
 #include "render/input_error.hpp"
@@ -22,9 +21,6 @@
 
 namespace fcomb::cli {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 struct RenderCliOptions {
   render::CommonCliOptions common;
@@ -46,6 +42,10 @@ int run(const RenderCliOptions& o) {
         fmt::format("--model must be one of {}, not '{}'", render::shading_model_names(), o.model));
   }
   const render::FrameOptions frame_options = render::frame_options(c);
+  // The image and the --json appear together or not at all; staged now, an unwritable one fails before the work.
+  StagedOutputs outputs;
+  const std::filesystem::path image_tmp = outputs.stage(o.out);
+  if (!c.json_path.empty()) outputs.stage(c.json_path);
 
   auto t = Clock::now();
   const render::Scene scene = render::load_scene(c.scene);
@@ -74,15 +74,9 @@ int run(const RenderCliOptions& o) {
   if (c.verbose) std::fputs(render::describe_plan(scene, plan).c_str(), stderr);
 
   t = Clock::now();
-  VulkanSession session = open_session(c.device, c.validation);
-  const vk::Device& device = *session.device;
-  if (!device.queue_has_graphics()) {
-    throw DeviceSetupError(fmt::format("device '{}' has no graphics queue", device.info().name));
-  }
-  render::check_image_size(device, c.width, c.height);
-  const render::TargetFormats formats = render::choose_formats(device);
-  const VkSampleCountFlagBits samples = render::choose_samples(device, formats, render::requested_samples(c));
-  render::check_target_memory(device, formats, c.width, c.height, samples);
+  const RenderSession session = open_render_session(c);
+  const vk::Device& device = session.device();
+  const VkSampleCountFlagBits samples = session.samples;
   const double session_ms = ms_since(t);
   if (c.verbose) std::fprintf(stderr, "device: %s, %ux%u, %ux MSAA\n", device.info().name.c_str(), c.width, c.height,
                               static_cast<uint32_t>(samples));
@@ -99,9 +93,9 @@ int run(const RenderCliOptions& o) {
     return kExitCheckFailed;
   }
   t = Clock::now();
-  render::write_image(o.out, result.image);
+  render::write_image_to(image_tmp, render::image_format_for(o.out), result.image);
   const double write_ms = ms_since(t);
-  const std::size_t messages = session.validation_messages();
+  const std::size_t messages = session.vulkan.validation_messages();
 
   if (!c.json_path.empty()) {
     nlohmann::json j;
@@ -125,8 +119,9 @@ int run(const RenderCliOptions& o) {
                        {"total", ms_since(total_start)}};
     j["validation"] = c.validation;
     j["validation_messages"] = messages;
-    write_file_atomically(c.json_path, j.dump(2) + "\n");
+    outputs.write_text(c.json_path, j.dump(2) + "\n");
   }
+  outputs.commit();
   std::fprintf(stderr, "fcomb render: %s -> %s (%ux%u, %ux MSAA, %zu pipeline%s, %.1f ms render)\n", c.scene.c_str(),
                o.out.c_str(), c.width, c.height, static_cast<uint32_t>(samples), plan.pipelines.size(),
                plan.pipelines.size() == 1 ? "" : "s", result.timings.submit_ms);
@@ -151,17 +146,7 @@ Command add_render_command(CLI::App& app) {
                                      "per material, the cheapest model whose max abs error at its n is within this "
                                      "budget (e.g. 0.01); excludes --model");
   sub->add_option("--costs", o->costs, "model costs from a `fcomb bench --json` file (default: lavapipe's)");
-  return [o] {
-    try {
-      return run(*o);
-    } catch (const render::InputError& e) {
-      std::fprintf(stderr, "fcomb: error: %s\n", e.what());
-      return kExitBadInput;
-    } catch (const render::ImageWriteError& e) {
-      std::fprintf(stderr, "fcomb: error: %s\n", e.what());
-      return kExitBadInput;
-    }
-  };
+  return [o] { return run_render_command([&] { return run(*o); }); };
 }
 
 }  // namespace fcomb::cli

@@ -15,6 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/output_files.hpp"
+#include "cli/vulkan_session.hpp"
 #include "models/domain.hpp"
 
 namespace fcomb::cli {
@@ -66,6 +67,11 @@ int run(const ReportOptions& o) {
   const std::string script = FCOMB_SOURCE_DIR "/tools/report.py";
   if (!fs::exists(o.python) || !fs::exists(script)) {
     throw DomainError(fmt::format("the report needs {} and {} (run tools/setup.sh)", o.python, script));
+  }
+  if (!o.device.empty() && (o.conform_json.empty() || o.bench_json.empty())) {
+    // Resolve --device here, before any output or child run: otherwise each child would print its own error line
+    // after the report's progress lines. The session is closed again at once; the children open their own.
+    open_session(o.device, false);
   }
   std::error_code ec;
   fs::create_directories(data, ec);

@@ -7,8 +7,12 @@
 // distribution". Löw et al.'s ABC-like function is S(f) = A / (1 + B f^2)^C (Church's ABC with the exponent
 // renamed), and their microfacet distribution is D(theta_h) = A / (1 + B (1 - cos theta_h))^C: that is S(f) at
 // f = sqrt(1 - N.H), which is exactly what the paper prints. (The smooth-surface model's f is a distance between
-// directions; for the half vector ||h - n|| = sqrt(2 (1 - N.H)), i.e. the same family with B doubled.) The Löw
-// formulas above are quoted from memory of the original and were not re-checked against it here.
+// directions; for the half vector ||h - n|| = sqrt(2 (1 - N.H)), i.e. the same family with B doubled.) The
+// original article was not available here. The distribution was cross-checked against an independent
+// implementation that says it follows Löw et al. 2012: ALTA (Inria, MPL-2.0), plugin nonlinear_function_abc,
+// which evaluates A / pow(1 + B (1 - cos theta_h), C) in its cos(theta_h) parametrisation — the `squared` form
+// below. (That plugin's GLSL export writes pow(1 + B N.H, C) without the "1 -", which contradicts its own CPU
+// code; fcomb follows the CPU code.)
 //   AbcArgument::squared (default): S = A / (1 + B x)^C, x = 1 - N.H = f^2. Smooth at the peak like c^n; this is
 //       what fcomb implements in the GLSL and the renderer.
 //   AbcArgument::linear: the other literal reading, S = A / (1 + B f)^C with f = sqrt(1 - N.H) itself. It has a

@@ -25,6 +25,10 @@ ImageFormat image_format_for(const std::filesystem::path& path);
 // RGB only (the background is already composited in); alpha is not written.
 void write_image(const std::filesystem::path& path, const FloatImage& image);
 
+// The same encoding written straight to `file` (no temporary, no rename), in `format` whatever file's name: for a
+// caller that stages several outputs and renames them together (cli::StagedOutputs).
+void write_image_to(const std::filesystem::path& file, ImageFormat format, const FloatImage& image);
+
 // 8-bit sRGB RGB bytes (rows top first), the PNG's pixel data; also what the contact sheet draws on.
 struct Rgb8Image {
     uint32_t width = 0;
@@ -35,5 +39,6 @@ struct Rgb8Image {
 };
 Rgb8Image to_srgb8(const FloatImage& image);
 void write_png(const std::filesystem::path& path, const Rgb8Image& image);
+void write_png_to(const std::filesystem::path& file, const Rgb8Image& image);  // straight to file, as write_image_to
 
 }  // namespace fcomb::render

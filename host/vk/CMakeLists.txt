@@ -13,6 +13,7 @@ add_library(fcomb_vk STATIC
   src/instance.cpp
   src/physical_device.cpp
   src/pipeline.cpp
+  src/pipeline_layout.cpp
   src/queries.cpp
   src/render_pass.cpp
   src/shader.cpp

@@ -20,13 +20,9 @@ out=$tmp/out
 mkdir -p "$out"
 failures=0
 passes=0
-known=0
-known_case=""  # set by `known`: the next expect's failure is reported as a known issue, not counted
 fail() {
-  if [ -n "$known_case" ]; then echo "KNOWN ISSUE ($known_case): $*"; known=$((known + 1)); known_case=""; return; fi
   echo "FAIL: $*"; failures=$((failures + 1))
 }
-known() { known_case=$1; }  # known REASON: mark the next case as a known, reported, not yet fixed issue
 
 expect() {  # expect CODE PATTERN DESCRIPTION -- ARGS...
   local want=$1 pattern=$2 what=$3
@@ -56,7 +52,6 @@ expect() {  # expect CODE PATTERN DESCRIPTION -- ARGS...
   if [ -n "$(ls -A "$out")" ]; then
     if [ "$want" -eq 0 ]; then rm -rf "${out:?}"/*; else fail "$what: left files: $(ls -A "$out" | tr '\n' ' ')"; rm -rf "${out:?}"/*; return; fi
   fi
-  if [ -n "$known_case" ]; then echo "FIXED? known issue no longer reproduces: $what ($known_case)"; known_case=""; fi
   echo "ok   $what: $(head -c 300 "$tmp/stderr" | tail -1)"
   passes=$((passes + 1))
 }
@@ -116,7 +111,6 @@ expect 2 "source|nope" "render --source nope" -- "${r[@]}" "${small[@]}" --sourc
 expect 2 "device|nope|match" "render --device nope" -- "${r[@]}" "${small[@]}" --device nope
 expect 2 "device|#99|index|match" "render --device #99" -- "${r[@]}" "${small[@]}" --device '#99'
 expect 2 "device|#-1|index|match" "render --device #-1" -- "${r[@]}" "${small[@]}" --device '#-1'
-known "host/cli/cmd_render.cpp writes the image before the JSON, so a failed --json leaves the image"
 expect 2 "json|write|directory|cannot|No such" "render --json unwritable" -- "${r[@]}" "${small[@]}" \
   --json /proc/fcomb/x.json
 
@@ -127,12 +121,13 @@ expect 2 "heatmap-scale" "compare --heatmap-scale -1" -- "${c[@]}" --heatmap-sca
 expect 2 "heatmap-scale" "compare --heatmap-scale nan" -- "${c[@]}" --heatmap-scale nan
 expect 2 "heatmap-scale" "compare --heatmap-scale inf" -- "${c[@]}" --heatmap-scale inf
 expect 0 "" "compare --models f_comb,,f_kv (empty entries are skipped)" -- "${c[@]}" --models f_comb,,f_kv
-known "host/cli/cmd_compare.cpp creates --out before checking --models"
 expect 2 "models|is not one of|empty|argument|expected" "compare --models ''" -- "${c[@]}" --models ''
 expect 2 "size|outside" "compare --width 0" -- compare "$scene" --out "$out/cmp" --width 0 --height 16
 expect 2 "size|outside" "compare 100000x100000" -- compare "$scene" --out "$out/cmp" --width 100000 --height 100000
 expect 2 "samples 8|supported" "compare --samples 8" -- "${c[@]}" --samples 8
 expect 2 "device|nope|match" "compare --device nope" -- "${c[@]}" --device nope
+# The last output failing must take the images already encoded with it (staged outputs, nothing left in $out).
+expect 2 "json|write|directory|cannot|No such" "compare --json unwritable" -- "${c[@]}" --json /proc/fcomb/x.json
 expect 2 "bogus|extra|not expected|unknown|following" "compare unknown option" -- "${c[@]}" --bogus
 expect 2 "shininess|\[1, 10000\]|n must" "compare --shininess nan" -- "${c[@]}" --shininess nan
 
@@ -146,7 +141,6 @@ expect 2 "cosines|2\^26" "conform --cosines 10^12" -- conform --cosines 10000000
 expect 2 "cosines|2\^26|convert|range|valid" "conform --cosines 2^64-1" -- conform --cosines 18446744073709551615
 expect 2 "cosines|2\^26" "conform --cosines 65536 --shininess 65536" -- conform --cosines 65536 --shininess 65536
 expect 2 "shininess|2\^26" "conform --shininess 0" -- conform --shininess 0
-known "CLI11 wraps a negative value into a size_t option: --worst -1 is SIZE_MAX (--cosines -5 is caught only by the range check)"
 expect 2 "worst|convert|number|valid|range" "conform --worst -1" -- conform --worst -1 --variant f_kv --cosines 64 --shininess 4
 expect 2 "variant|nope" "conform --variant nope" -- conform --variant nope
 expect 2 "source|nope" "conform --source nope" -- conform --source nope
@@ -188,8 +182,7 @@ expect 2 "n-max|\[256, 10000\]|n must" "analyze --n-max 1e9" -- analyze --n-max 
 expect 2 "threads|convert|number|valid|range" "analyze --threads -1" -- analyze --threads -1 --out "$out/a"
 expect 2 "threads|convert|number|valid" "analyze --threads many" -- analyze --threads many --out "$out/a"
 expect 2 "bogus|extra|not expected|unknown|following" "devices unknown option" -- devices --bogus
-known "host/cli/cmd_report.cpp prints progress and a second error line before failing"
 expect 2 "device|nope|match" "report --device nope" -- report --device nope --quick --out "$out/rep"
 
-echo "cli_numbers: $passes passed, $failures failed, $known known issues (reported, not counted)"
+echo "cli_numbers: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]

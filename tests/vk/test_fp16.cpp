@@ -102,22 +102,39 @@ TEST_F(VkTest, Float16StorageBuffers) {
     }
 }
 
-TEST_F(VkTest, MissingFeatureIsNamed) {
-    // Every feature is present on lavapipe, so exercise the message through a device that lacks one if any.
+// lavapipe has every optional feature, so the device path of this check cannot be reached here; the rule itself
+// is checked for each feature, and on a device that lacks one the constructor's message is checked too.
+TEST(DeviceFeatureCheck, NamesTheFirstMissingFeature) {
+    const DeviceFeatures none{};
+    const DeviceFeatures all{true, true, true};
+    EXPECT_EQ(first_missing_feature(none, none), std::nullopt);
+    EXPECT_EQ(first_missing_feature(all, all), std::nullopt);
+    EXPECT_EQ(first_missing_feature(none, all), std::nullopt);
+    EXPECT_EQ(first_missing_feature(all, none), "shaderFloat16");
+    EXPECT_EQ(first_missing_feature({false, true, false}, {true, false, true}), "storageBuffer16BitAccess");
+    EXPECT_EQ(first_missing_feature({false, false, true}, {true, true, false}), "hostQueryReset");
+    EXPECT_EQ(first_missing_feature({true, false, false}, {false, true, true}), "shaderFloat16");
+}
+
+TEST_F(VkTest, MissingFeatureOnThisDeviceIsNamed) {
     const DeviceFeatures supported = supported_features(*instance, device->info());
-    if (supported.shader_float16 && supported.storage_buffer_16bit_access && supported.host_query_reset) {
-        GTEST_SKIP() << "device supports every optional feature";
-    }
     DeviceOptions options;
     options.selector = test_selector();
     options.features.shader_float16 = !supported.shader_float16;
     options.features.storage_buffer_16bit_access = !supported.storage_buffer_16bit_access;
     options.features.host_query_reset = !supported.host_query_reset;
+    const auto missing = first_missing_feature(options.features, supported);
+    if (!missing) {
+        // Requesting exactly what is absent requests nothing here: the device must then open.
+        EXPECT_NO_THROW(Device(*instance, options));
+        return;
+    }
     try {
         Device d(*instance, options);
         FAIL() << "expected Error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("does not support requested feature"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("does not support requested feature " + *missing), std::string::npos)
+            << e.what();
     }
 }
 

@@ -81,6 +81,15 @@ DeviceFeatures supported_features(const Instance& instance, const PhysicalDevice
     return out;
 }
 
+std::optional<std::string> first_missing_feature(const DeviceFeatures& requested, const DeviceFeatures& supported) {
+    if (requested.shader_float16 && !supported.shader_float16) return "shaderFloat16";
+    if (requested.storage_buffer_16bit_access && !supported.storage_buffer_16bit_access) {
+        return "storageBuffer16BitAccess";
+    }
+    if (requested.host_query_reset && !supported.host_query_reset) return "hostQueryReset";
+    return std::nullopt;
+}
+
 Device::Device(const Instance& instance, const DeviceOptions& options)
     : info_(select_device(instance, options.selector)), features_(options.features) {
     vkGetPhysicalDeviceProperties(info_.handle, &properties_);
@@ -114,16 +123,10 @@ Device::Device(const Instance& instance, const DeviceOptions& options)
     queue_has_graphics_ = (families[queue_family_].queueFlags & VK_QUEUE_GRAPHICS_BIT) != 0;
     timestamp_valid_bits_ = families[queue_family_].timestampValidBits;
 
-    const DeviceFeatures supported = supported_features(instance, info_);
-    const auto require = [&](bool requested, bool available, const char* name) {
-        if (requested && !available) {
-            throw Error("device '" + info_.name + "' does not support requested feature " + name,
-                        VK_ERROR_FEATURE_NOT_PRESENT);
-        }
-    };
-    require(features_.shader_float16, supported.shader_float16, "shaderFloat16");
-    require(features_.storage_buffer_16bit_access, supported.storage_buffer_16bit_access, "storageBuffer16BitAccess");
-    require(features_.host_query_reset, supported.host_query_reset, "hostQueryReset");
+    if (const auto missing = first_missing_feature(features_, supported_features(instance, info_))) {
+        throw Error("device '" + info_.name + "' does not support requested feature " + *missing,
+                    VK_ERROR_FEATURE_NOT_PRESENT);
+    }
 
     // Enable only what was asked for: extra features can change driver code paths and hide bugs.
     const FeatureAvailability a = availability(api_version_, info_.handle);

@@ -36,62 +36,25 @@ const VkSpecializationInfo* SpecConstants::info() const noexcept {
     return &info_;
 }
 
-ComputePipeline::ComputePipeline(const Device& device, const ShaderModule& shader, const ComputePipelineDesc& desc)
-    : device_(device.handle()), desc_(desc) {
-    if (desc.push_constant_size % 4 != 0) {
-        throw Error("ComputePipeline: push_constant_size must be a multiple of 4");
-    }
-    if (desc.push_constant_size > device.limits().maxPushConstantsSize) {
-        throw Error("ComputePipeline: push_constant_size " + std::to_string(desc.push_constant_size) +
-                    " exceeds maxPushConstantsSize " + std::to_string(device.limits().maxPushConstantsSize));
-    }
+namespace {
 
-    std::vector<VkDescriptorSetLayoutBinding> bindings;
+PipelineLayoutDesc compute_layout_desc(const ComputePipelineDesc& desc) {
+    PipelineLayoutDesc d;
     for (uint32_t i = 0; i < desc.storage_buffers + desc.uniform_buffers; ++i) {
-        VkDescriptorSetLayoutBinding b{};
-        b.binding = i;
-        b.descriptorType =
-            i < desc.storage_buffers ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        b.descriptorCount = 1;
-        b.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
-        bindings.push_back(b);
+        d.bindings.push_back({i < desc.storage_buffers ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
+                                                       : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                              VK_SHADER_STAGE_COMPUTE_BIT});
     }
-    VkDescriptorSetLayoutCreateInfo set_info{};
-    set_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-    set_info.bindingCount = static_cast<uint32_t>(bindings.size());
-    set_info.pBindings = bindings.data();
-    VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
-    check(vkCreateDescriptorSetLayout(device_, &set_info, nullptr, &set_layout), "vkCreateDescriptorSetLayout");
-    set_layout_ = make_device_handle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>(device_, set_layout);
+    d.push_constant_size = desc.push_constant_size;
+    d.push_constant_stages = VK_SHADER_STAGE_COMPUTE_BIT;
+    d.max_sets = desc.max_sets;
+    return d;
+}
 
-    VkPushConstantRange push{};
-    push.stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
-    push.size = desc.push_constant_size;
-    VkPipelineLayoutCreateInfo layout_info{};
-    layout_info.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-    layout_info.setLayoutCount = 1;
-    layout_info.pSetLayouts = &set_layout;
-    layout_info.pushConstantRangeCount = desc.push_constant_size > 0 ? 1 : 0;
-    layout_info.pPushConstantRanges = &push;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    check(vkCreatePipelineLayout(device_, &layout_info, nullptr, &layout), "vkCreatePipelineLayout");
-    layout_ = make_device_handle<VkPipelineLayout, vkDestroyPipelineLayout>(device_, layout);
+}  // namespace
 
-    // Zero-count pool sizes are invalid, and a pool is pointless for a binding-free shader.
-    std::vector<VkDescriptorPoolSize> sizes;
-    if (desc.storage_buffers > 0) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, desc.storage_buffers * desc.max_sets});
-    if (desc.uniform_buffers > 0) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, desc.uniform_buffers * desc.max_sets});
-    if (!sizes.empty() && desc.max_sets > 0) {
-        VkDescriptorPoolCreateInfo pool_info{};
-        pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-        pool_info.maxSets = desc.max_sets;
-        pool_info.poolSizeCount = static_cast<uint32_t>(sizes.size());
-        pool_info.pPoolSizes = sizes.data();
-        VkDescriptorPool pool = VK_NULL_HANDLE;
-        check(vkCreateDescriptorPool(device_, &pool_info, nullptr, &pool), "vkCreateDescriptorPool");
-        pool_ = make_device_handle<VkDescriptorPool, vkDestroyDescriptorPool>(device_, pool);
-    }
-
+ComputePipeline::ComputePipeline(const Device& device, const ShaderModule& shader, const ComputePipelineDesc& desc)
+    : desc_(desc), layout_(device, compute_layout_desc(desc)) {
     VkComputePipelineCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
     info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
@@ -99,59 +62,33 @@ ComputePipeline::ComputePipeline(const Device& device, const ShaderModule& shade
     info.stage.module = shader.handle();
     info.stage.pName = desc_.entry_point.c_str();
     info.stage.pSpecializationInfo = desc_.spec.info();
-    info.layout = layout;
+    info.layout = layout_.handle();
     VkPipeline pipeline = VK_NULL_HANDLE;
-    check(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline), "vkCreateComputePipelines");
-    pipeline_ = make_device_handle<VkPipeline, vkDestroyPipeline>(device_, pipeline);
+    check(vkCreateComputePipelines(device.handle(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline),
+          "vkCreateComputePipelines");
+    pipeline_ = make_device_handle<VkPipeline, vkDestroyPipeline>(device.handle(), pipeline);
 }
 
-VkDescriptorSet ComputePipeline::allocate_set(const std::vector<BufferRange>& storage,
-                                              const std::vector<BufferRange>& uniform) {
-    if (!pool_) {
-        throw Error("ComputePipeline::allocate_set: pipeline has no buffer bindings");
-    }
-    if (sets_allocated_ >= desc_.max_sets) {
-        // Checked here because pool exhaustion is otherwise VK_ERROR_OUT_OF_POOL_MEMORY or, pre-1.1, undefined.
-        throw Error("ComputePipeline::allocate_set: all " + std::to_string(desc_.max_sets) +
-                    " descriptor sets in use (raise ComputePipelineDesc::max_sets)");
-    }
-    VkDescriptorSetLayout set_layout = set_layout_.get();
-    VkDescriptorSetAllocateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-    info.descriptorPool = pool_.get();
-    info.descriptorSetCount = 1;
-    info.pSetLayouts = &set_layout;
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    check(vkAllocateDescriptorSets(device_, &info, &set), "vkAllocateDescriptorSets");
-    ++sets_allocated_;
-    update_set(set, storage, uniform);
-    return set;
-}
-
-void ComputePipeline::update_set(VkDescriptorSet set, const std::vector<BufferRange>& storage,
-                                 const std::vector<BufferRange>& uniform) const {
+std::vector<BufferRange> ComputePipeline::in_binding_order(const std::vector<BufferRange>& storage,
+                                                           const std::vector<BufferRange>& uniform) const {
     if (storage.size() != desc_.storage_buffers || uniform.size() != desc_.uniform_buffers) {
         throw Error("ComputePipeline: got " + std::to_string(storage.size()) + " storage + " +
                     std::to_string(uniform.size()) + " uniform buffers, layout has " +
                     std::to_string(desc_.storage_buffers) + " + " + std::to_string(desc_.uniform_buffers));
     }
-    std::vector<VkDescriptorBufferInfo> infos;
-    infos.reserve(storage.size() + uniform.size());
-    for (const auto& r : storage) infos.push_back({r.buffer, r.offset, r.range});
-    for (const auto& r : uniform) infos.push_back({r.buffer, r.offset, r.range});
-    std::vector<VkWriteDescriptorSet> writes;
-    for (uint32_t i = 0; i < infos.size(); ++i) {
-        VkWriteDescriptorSet w{};
-        w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        w.dstSet = set;
-        w.dstBinding = i;
-        w.descriptorCount = 1;
-        w.descriptorType =
-            i < desc_.storage_buffers ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        w.pBufferInfo = &infos[i];
-        writes.push_back(w);
-    }
-    vkUpdateDescriptorSets(device_, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
+    std::vector<BufferRange> all = storage;
+    all.insert(all.end(), uniform.begin(), uniform.end());
+    return all;
+}
+
+VkDescriptorSet ComputePipeline::allocate_set(const std::vector<BufferRange>& storage,
+                                              const std::vector<BufferRange>& uniform) {
+    return layout_.allocate_set(in_binding_order(storage, uniform));
+}
+
+void ComputePipeline::update_set(VkDescriptorSet set, const std::vector<BufferRange>& storage,
+                                 const std::vector<BufferRange>& uniform) const {
+    layout_.update_set(set, in_binding_order(storage, uniform));
 }
 
 void ComputePipeline::bind(VkCommandBuffer cb, VkDescriptorSet set) const {
@@ -162,12 +99,7 @@ void ComputePipeline::bind(VkCommandBuffer cb, VkDescriptorSet set) const {
 }
 
 void ComputePipeline::push_constants(VkCommandBuffer cb, const void* data, uint32_t bytes, uint32_t offset) const {
-    if (offset + bytes > desc_.push_constant_size) {
-        throw Error("ComputePipeline::push_constants: " + std::to_string(bytes) + " bytes at offset " +
-                    std::to_string(offset) + " exceed the declared range of " +
-                    std::to_string(desc_.push_constant_size));
-    }
-    vkCmdPushConstants(cb, layout(), VK_SHADER_STAGE_COMPUTE_BIT, offset, bytes, data);
+    layout_.push_constants(cb, data, bytes, offset);
 }
 
 void ComputePipeline::dispatch_1d(VkCommandBuffer cb, uint32_t elements, uint32_t local_size) {

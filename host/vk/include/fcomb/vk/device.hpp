@@ -27,6 +27,10 @@ struct DeviceOptions {
 // Which of DeviceFeatures the physical device supports (the same query Device uses before enabling).
 DeviceFeatures supported_features(const Instance& instance, const PhysicalDeviceInfo& device);
 
+// The Vulkan name of the first feature `requested` asks for and `supported` lacks (e.g. "shaderFloat16"), or
+// nullopt when every requested one is there; Device's constructor throws with this name.
+std::optional<std::string> first_missing_feature(const DeviceFeatures& requested, const DeviceFeatures& supported);
+
 inline constexpr std::chrono::milliseconds kDefaultGpuTimeout{60'000};
 
 // The Instance must outlive the Device, and the Device every object created from it.

@@ -1,9 +1,9 @@
-// Compute pipeline with its descriptor-set layout (N storage + M uniform buffers), pipeline layout,
-// descriptor pool and specialization constants; entry point "main" unless told otherwise.
+// Compute pipeline with its own PipelineLayout (N storage then M uniform buffers, compute push constants) and
+// specialization constants; entry point "main" unless told otherwise.
 #pragma once
 
-#include "fcomb/vk/buffer.hpp"
 #include "fcomb/vk/device.hpp"
+#include "fcomb/vk/pipeline_layout.hpp"
 #include "fcomb/vk/shader.hpp"
 
 #include <cstddef>
@@ -46,22 +46,13 @@ struct ComputePipelineDesc {
     std::string entry_point = "main";
 };
 
-// One buffer binding; range VK_WHOLE_SIZE binds from offset to the end.
-struct BufferRange {
-    BufferRange(const Buffer& b) noexcept : buffer(b.handle()) {}  // NOLINT: implicit by design
-    BufferRange(VkBuffer b, VkDeviceSize o = 0, VkDeviceSize r = VK_WHOLE_SIZE) noexcept : buffer(b), offset(o), range(r) {}
-    VkBuffer buffer;
-    VkDeviceSize offset = 0;
-    VkDeviceSize range = VK_WHOLE_SIZE;
-};
-
 class ComputePipeline {
 public:
     ComputePipeline(const Device& device, const ShaderModule& shader, const ComputePipelineDesc& desc);
 
     VkPipeline handle() const noexcept { return pipeline_.get(); }
-    VkPipelineLayout layout() const noexcept { return layout_.get(); }
-    VkDescriptorSetLayout set_layout() const noexcept { return set_layout_.get(); }
+    VkPipelineLayout layout() const noexcept { return layout_.handle(); }
+    VkDescriptorSetLayout set_layout() const noexcept { return layout_.set_layout(); }
     const ComputePipelineDesc& desc() const noexcept { return desc_; }
 
     // Allocates from the internal pool (at most desc.max_sets, freed with the pipeline) and writes the
@@ -81,12 +72,11 @@ public:
     static void dispatch_1d(VkCommandBuffer cb, uint32_t elements, uint32_t local_size);
 
 private:
-    VkDevice device_ = VK_NULL_HANDLE;
+    std::vector<BufferRange> in_binding_order(const std::vector<BufferRange>& storage,
+                                              const std::vector<BufferRange>& uniform) const;
+
     ComputePipelineDesc desc_;
-    uint32_t sets_allocated_ = 0;
-    DeviceHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout> set_layout_;
-    DeviceHandle<VkPipelineLayout, vkDestroyPipelineLayout> layout_;
-    DeviceHandle<VkDescriptorPool, vkDestroyDescriptorPool> pool_;
+    PipelineLayout layout_;
     DeviceHandle<VkPipeline, vkDestroyPipeline> pipeline_;
 };
 

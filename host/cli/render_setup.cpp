@@ -1,0 +1,39 @@
+#include "cli/render_setup.hpp"
+
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "cli/exit_codes.hpp"
+#include "render/image_output.hpp"
+#include "render/input_error.hpp"
+#include "render/render_targets.hpp"
+
+namespace fcomb::cli {
+
+RenderSession open_render_session(const render::CommonCliOptions& c) {
+  RenderSession s{open_session(c.device, c.validation)};
+  const vk::Device& device = s.device();
+  if (!device.queue_has_graphics()) {
+    throw DeviceSetupError(fmt::format("device '{}' has no graphics queue", device.info().name));
+  }
+  render::check_image_size(device, c.width, c.height);
+  const render::TargetFormats formats = render::choose_formats(device);
+  s.samples = render::choose_samples(device, formats, render::requested_samples(c));
+  render::check_target_memory(device, formats, c.width, c.height, s.samples);
+  return s;
+}
+
+int run_render_command(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const render::InputError& e) {
+    std::fprintf(stderr, "fcomb: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const render::ImageWriteError& e) {
+    std::fprintf(stderr, "fcomb: error: %s\n", e.what());
+    return kExitBadInput;
+  }
+}
+
+}  // namespace fcomb::cli
