@@ -17,9 +17,9 @@ namespace {
 
 int run(const std::string& json_path) {
   std::vector<vk::PhysicalDeviceInfo> devices;
+  const std::unique_ptr<vk::Instance> instance = open_instance(vk::InstanceOptions{});
   try {
-    vk::Instance instance{vk::InstanceOptions{}};
-    devices = vk::list_devices(instance);
+    devices = vk::list_devices(*instance);
   } catch (const vk::Error& e) {
     throw DeviceSetupError(e.what());
   }

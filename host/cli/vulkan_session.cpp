@@ -5,13 +5,27 @@
 
 namespace fcomb::cli {
 
+std::unique_ptr<vk::Instance> open_instance(const vk::InstanceOptions& options) {
+  try {
+    return std::make_unique<vk::Instance>(options);
+  } catch (const vk::Error& e) {
+    // The loader's word for "it found no driver at all" is this code; say it in words, with what to check.
+    if (e.result() == VK_ERROR_INCOMPATIBLE_DRIVER) {
+      throw DeviceSetupError(std::string("no Vulkan driver found (") + e.what() +
+                             "); install one (Debian: mesa-vulkan-drivers) or check VK_DRIVER_FILES / "
+                             "VK_ICD_FILENAMES");
+    }
+    throw DeviceSetupError(e.what());
+  }
+}
+
 VulkanSession open_session(const std::string& selector, bool validation) {
   VulkanSession s;
   try {
     vk::InstanceOptions io;
     io.validation = validation;
     io.synchronization_validation = validation;
-    s.instance = std::make_unique<vk::Instance>(io);
+    s.instance = open_instance(io);
     const vk::PhysicalDeviceInfo info = vk::select_device(*s.instance, selector);
     vk::DeviceOptions dopt;
     dopt.selector = selector;

@@ -22,6 +22,9 @@ struct VulkanSession {
   std::size_t validation_messages() const { return instance->message_count(); }
 };
 
+// The instance, with "no Vulkan driver found" said in words when the loader finds none; DeviceSetupError on failure.
+std::unique_ptr<vk::Instance> open_instance(const vk::InstanceOptions& options);
+
 // float16 is enabled when the device supports it (the f16 variants are skipped, and said so, otherwise).
 VulkanSession open_session(const std::string& selector, bool validation);
 

@@ -184,5 +184,12 @@ expect 2 "threads|convert|number|valid" "analyze --threads many" -- analyze --th
 expect 2 "bogus|extra|not expected|unknown|following" "devices unknown option" -- devices --bogus
 expect 2 "device|nope|match" "report --device nope" -- report --device nope --quick --out "$out/rep"
 
+# ---- no Vulkan driver at all: the loader is pointed at a manifest that does not exist --------------------------
+for sub in "devices" "conform --cosines 64 --shininess 4" "bench --quick" "render $scene --out $out/x.png"; do
+  # shellcheck disable=SC2086  # $sub is split into its words on purpose
+  VK_DRIVER_FILES=/nonexistent/icd.json VK_ICD_FILENAMES=/nonexistent/icd.json \
+    expect 2 "no Vulkan driver" "$sub with no Vulkan driver" -- $sub
+done
+
 echo "cli_numbers: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]
