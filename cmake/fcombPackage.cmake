@@ -4,7 +4,7 @@
 # tests/ is configured, so the tests can name the generated files). Layout and usage: docs/engine-integration.md.
 #
 # Install layout (relative to the prefix; GNUInstallDirs):
-#   include/fcomb/models/*.hpp, include/fcomb/gpu/lobe_params.hpp   the host library's headers
+#   include/fcomb/models/*.hpp, include/fcomb/gpu/{lobe,pieces}_params.hpp   the host library's headers
 #   lib/libfcomb_models.a                                           the host library (links fmt)
 #   lib/cmake/fcomb/fcombConfig.cmake, fcombConfigVersion.cmake, fcombTargets*.cmake
 #   share/fcomb/glsl/fcomb/*.glsl                                   the GLSL pack (include root share/fcomb/glsl)
@@ -83,7 +83,7 @@ install(TARGETS fcomb_models EXPORT fcombTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT fcomb_development)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/host/models/ DESTINATION ${FCOMB_INSTALL_INCLUDEDIR}/models
         COMPONENT fcomb_development FILES_MATCHING PATTERN "*.hpp")
-install(FILES ${PROJECT_SOURCE_DIR}/host/gpu/lobe_params.hpp DESTINATION ${FCOMB_INSTALL_INCLUDEDIR}/gpu
+install(FILES ${PROJECT_SOURCE_DIR}/host/gpu/lobe_params.hpp ${PROJECT_SOURCE_DIR}/host/gpu/pieces_params.hpp DESTINATION ${FCOMB_INSTALL_INCLUDEDIR}/gpu
         COMPONENT fcomb_development)
 install(DIRECTORY ${FCOMB_GLSL_SOURCE_INCLUDE_DIR}/fcomb DESTINATION ${FCOMB_INSTALL_GLSLDIR}
         COMPONENT fcomb_development FILES_MATCHING PATTERN "*.glsl")

@@ -15,6 +15,7 @@ add_library(fcomb_models STATIC
   models/low_abc.cpp
   models/roughness_mapping.cpp
   gpu/lobe_params.cpp
+  gpu/pieces_params.cpp
 )
 add_library(fcomb::models ALIAS fcomb_models)
 target_include_directories(fcomb_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

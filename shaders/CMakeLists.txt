@@ -5,6 +5,7 @@ set(FCOMB_GLSL_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include CACHE INTERNAL "f
 fcomb_add_spirv(fcomb_kernels_spirv FCOMB_KERNEL_SPV
   conform/evaluate.comp
   conform/evaluate_f16.comp
+  conform/evaluate_pieces.comp
   INCLUDE_DIRS include
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv
 )

@@ -1,9 +1,13 @@
 // F_PIECES: k minimax cubic pieces reach max abs error <= 1e-3 for every n with at most 5 pieces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
+#include "gpu/pieces_params.hpp"
 #include "models/domain.hpp"
 #include "models/f_pieces.hpp"
 
@@ -46,6 +50,79 @@ TEST(Pieces, HardInputsAndDomain) {
   EXPECT_THROW(fit_cubic_pieces(0.5), DomainError);
   EXPECT_THROW(fit_cubic_pieces(80.0, 0.0), DomainError);
   EXPECT_THROW(fit_cubic_pieces(std::numeric_limits<double>::quiet_NaN()), DomainError);
+}
+
+// The pieces meet within twice the max error: both are within it of c^n at the shared u. A fit that put a piece
+// in the wrong place (or a wrong local t) would break this.
+TEST(Pieces, JumpsBetweenPiecesAreWithinTwiceTheError) {
+  for (double n = 1.0; n <= 10000.0; n *= 1.5) {
+    const CubicPieces p = fit_cubic_pieces(n, 1e-3);
+    EXPECT_LE(max_piece_jump(p), 2.0 * p.max_error) << n;
+  }
+}
+
+TEST(PiecesParams, BlockHoldsTheFitRoundedToFloat) {
+  const CubicPieces p = fit_cubic_pieces(80.0);
+  const gpu::PiecesParams b = gpu::pieces_params(p);
+  EXPECT_EQ(b.shape[0], 80.0f);
+  EXPECT_EQ(b.shape[1], static_cast<float>(p.u_tail));
+  EXPECT_EQ(b.shape[2], static_cast<float>(p.k / p.u_tail));
+  EXPECT_EQ(b.shape[3], static_cast<float>(p.k));
+  for (int i = 0; i < gpu::kMaxPieces; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      const float want = i < p.k ? static_cast<float>(p.t_coeff[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]) : 0.0f;
+      EXPECT_EQ(b.coeff[i][j], want) << i << " " << j;
+    }
+  }
+}
+
+// fcomb_f_pieces step by step in float (this file is compiled with -ffp-contract=off, so each operation rounds
+// once, as the Vulkan rules allow), on the float block.
+float shader_pieces(float c, const gpu::PiecesParams& b) {
+  float u = b.shape[0] * (1.0f - c);
+  u = u < 0.0f ? 0.0f : u;
+  const float s = u * b.shape[2];
+  const int i = std::clamp(static_cast<int>(std::min(s, 1e9f)), 0, static_cast<int>(b.shape[3]) - 1);
+  const float t = s - static_cast<float>(i);
+  const float* a = b.coeff[i];
+  const float v = a[0] + t * (a[1] + t * (a[2] + t * a[3]));
+  return u < b.shape[1] ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
+}
+
+// float32 evaluation is stable: the coefficients are O(1) for every n in [1, 10000], and the float shader code
+// stays within 2e-6 of the double model at the same c, except within rounding of a piece boundary or the tail,
+// where it may take the other side (then it must match that side instead).
+TEST(PiecesParams, Float32EvaluationIsStableOverTheDomain) {
+  double worst = 0.0, largest_coefficient = 0.0;
+  for (double n = 1.0; n <= 10000.0; n *= 1.07) {
+    const CubicPieces p = fit_cubic_pieces(n, 1e-3);
+    const gpu::PiecesParams b = gpu::pieces_params(p);
+    for (int i = 0; i < p.k; ++i) {
+      for (double a : p.t_coeff[static_cast<std::size_t>(i)]) largest_coefficient = std::max(largest_coefficient, std::abs(a));
+    }
+    const double nf = b.shape[0];
+    for (int j = 0; j <= 20000; ++j) {
+      const float c = static_cast<float>(1.0 - std::min(1.0, 1.2 * p.u_tail / nf) * j / 20000.0);
+      const float gpu = shader_pieces(c, b);
+      const double cd = c, u = nf * (1.0 - cd);
+      double d = std::abs(gpu - cubic_pieces(cd, p));
+      const double s = u * p.k / p.u_tail;
+      const int near = static_cast<int>(std::lround(s));
+      if (std::abs(s - near) < 1e-5 * std::max(1.0, s)) {
+        // the neighbouring piece's value at the same s (or the cut, at s = k)
+        for (int other : {near - 1, near}) {
+          if (other < 0) continue;
+          const double alt = other >= p.k ? 0.0 : std::clamp(cubic_piece(p, other, s - other), 0.0, 1.0);
+          d = std::min(d, std::abs(gpu - alt));
+        }
+      }
+      worst = std::max(worst, d);
+    }
+  }
+  EXPECT_LE(largest_coefficient, 4.0);
+  EXPECT_LE(worst, 2e-6);
+  RecordProperty("float32_max_abs_vs_double", fmt::format("{:.3g}", worst));
+  RecordProperty("largest_coefficient", fmt::format("{:.4g}", largest_coefficient));
 }
 
 }  // namespace

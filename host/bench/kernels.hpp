@@ -15,6 +15,7 @@ struct Kernel {
   bool fp16 = false;
   Model coefficients;   // whose host coefficients the kernel reads (any, for models that take only n)
   std::string note;     // what the row means
+  bool pieces = false;  // F_PIECES: reads an FcombPieces block (throughput_pieces.comp) fitted at 1e-3
 };
 
 // "empty" first (the loop-overhead baseline), then "blinn_phong" (the reference for ratios), then the rest.

@@ -13,12 +13,13 @@ struct OpCounts {
   int add_mul = 0;         // FAdd, FSub, FMul, FNegate, VectorTimesScalar
   int fma = 0;             // GLSL.std.450 Fma (glslc forms these from a * b + c)
   int div = 0;             // FDiv
-  int min_max_clamp = 0;   // FMin, FMax, FClamp, FAbs (and N* forms)
+  int min_max_clamp = 0;   // FMin, FMax, FClamp, FAbs (and N* forms), SClamp/SMin/SMax/U* (F_PIECES' index)
   int transcendental = 0;  // Pow, Exp, Exp2, Log, Log2, Sqrt, InverseSqrt, Sin, Cos
   int compare = 0;         // FOrd* / FUnord*
   int select = 0;          // OpSelect
   int branch = 0;          // OpBranchConditional, OpSwitch
-  int convert = 0;         // FConvert (float16 <-> float32)
+  int convert = 0;         // FConvert (float16 <-> float32), ConvertFToS/SToF/FToU/UToF (F_PIECES' index)
+  // Not counted: loads (F_PIECES' computed-index read of its coefficients is in the timing, not here).
   int total() const { return add_mul + fma + div + min_max_clamp + transcendental + compare + select + branch + convert; }
 };
 

@@ -14,6 +14,8 @@
 #include "fcomb/vk/queries.hpp"
 #include "fcomb/vk/shader.hpp"
 #include "gpu/lobe_params.hpp"
+#include "gpu/pieces_params.hpp"
+#include "models/f_pieces.hpp"
 
 namespace fcomb::bench {
 namespace {
@@ -62,10 +64,18 @@ ThroughputResult measure_throughput(const vk::Device& device, const ThroughputOp
   for (const Kernel& k : o.kernels) {
     Prepared p;
     p.kernel = k;
-    const gpu::LobeParams lobe = gpu::lobe_params(ModelInstance(k.coefficients, o.shininess));
-    p.lobe = std::make_unique<vk::Buffer>(vk::Buffer::device_local(device, sizeof(lobe), usage));
-    p.lobe->upload(device, std::vector<gpu::LobeParams>{lobe});
-    const auto spirv = gpu::bench_spirv(k.fp16 ? "throughput_f16.comp.spv" : "throughput.comp.spv");
+    if (k.pieces) {
+      const gpu::PiecesParams block = gpu::pieces_params(fit_cubic_pieces(o.shininess, 1e-3));
+      p.lobe = std::make_unique<vk::Buffer>(vk::Buffer::device_local(device, sizeof(block), usage));
+      p.lobe->upload(device, std::vector<gpu::PiecesParams>{block});
+    } else {
+      const gpu::LobeParams lobe = gpu::lobe_params(ModelInstance(k.coefficients, o.shininess));
+      p.lobe = std::make_unique<vk::Buffer>(vk::Buffer::device_local(device, sizeof(lobe), usage));
+      p.lobe->upload(device, std::vector<gpu::LobeParams>{lobe});
+    }
+    const auto spirv = gpu::bench_spirv(k.pieces ? "throughput_pieces.comp.spv"
+                                        : k.fp16 ? "throughput_f16.comp.spv"
+                                                 : "throughput.comp.spv");
     p.shader = std::make_unique<vk::ShaderModule>(device, std::vector<uint32_t>(spirv.begin(), spirv.end()));
     vk::ComputePipelineDesc desc;
     desc.storage_buffers = 3;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -15,7 +16,9 @@
 #include "fcomb/vk/shader.hpp"
 #include "gpu/embedded_spirv.hpp"
 #include "gpu/lobe_params.hpp"
+#include "gpu/pieces_params.hpp"
 #include "models/blinn_phong.hpp"
+#include "models/domain.hpp"
 #include "models/lobe_variable.hpp"
 
 namespace fcomb::conform {
@@ -47,16 +50,77 @@ std::vector<float> inputs_for(const Variant& v, const Grid& g) {
   return t;
 }
 
+// The parameter blocks of one variant, one per grid n, as uploaded, and the reference each result is checked
+// against. The per-variant hook: everything else in the harness is the same for every variant.
+struct Lobes {
+  std::vector<std::byte> blocks;  // lobe_count blocks of block_size bytes, in the layout the kernel reads
+  std::size_t block_size = 0;
+  std::vector<float> ns;
+  std::vector<std::function<std::vector<Expected>(float)>> expected;  // acceptable values for an input x
+  std::string source;
+  std::size_t skipped_n = 0;
+  const char* kernel = "evaluate.comp.spv";
+  std::size_t count() const { return ns.size(); }
+  template <typename T>
+  void add_block(const T& block) {
+    block_size = sizeof(T);
+    const auto* b = reinterpret_cast<const std::byte*>(&block);
+    blocks.insert(blocks.end(), b, b + sizeof(T));
+  }
+};
+
+// FcombLobe blocks from the variant's ModelInstance references.
+Lobes model_lobes(const Variant& v, const Grid& g, const ConformOptions& o) {
+  Lobes l;
+  l.kernel = v.precision == Precision::fp32 ? "evaluate.comp.spv" : "evaluate_f16.comp.spv";
+  for (float n : g.shininess) {
+    auto ref = reference_instance(v, n, o.source);
+    if (!ref) {
+      ++l.skipped_n;
+      continue;
+    }
+    gpu::LobeParams p = gpu::lobe_params(*ref);
+    p.shape[0] = n;  // the fits variant clamps n itself
+    p.cubic[1] = static_cast<float>(p.cubic[1] * (1.0 + o.perturb_b1));
+    l.source = std::string(to_string(ref->source()));
+    l.add_block(p);
+    l.ns.push_back(n);
+    l.expected.push_back([v, r = std::move(*ref)](float x) { return expected_values(v, r, x); });
+  }
+  return l;
+}
+
+// FcombPieces blocks from F_PIECES fits at the grid's (float) n; perturb_b1 perturbs every piece's t^1 coefficient.
+Lobes pieces_lobes(const Grid& g, const ConformOptions& o) {
+  Lobes l;
+  l.kernel = "evaluate_pieces.comp.spv";
+  l.source = "exact";
+  for (float n : g.shininess) {
+    CubicPieces fit;
+    try {
+      fit = fit_cubic_pieces(n, kPiecesConformTarget);
+    } catch (const DomainError&) {
+      ++l.skipped_n;
+      continue;
+    }
+    gpu::PiecesParams p = gpu::pieces_params(fit);
+    for (auto& a : p.coeff) a[1] = static_cast<float>(a[1] * (1.0 + o.perturb_b1));
+    l.add_block(p);
+    l.ns.push_back(n);
+    l.expected.push_back([fit](float x) { return expected_pieces_values(fit, x); });
+  }
+  return l;
+}
+
 std::vector<float> run_kernel(const vk::Device& device, std::span<const uint32_t> spirv, int model,
-                              const std::vector<float>& inputs, const std::vector<gpu::LobeParams>& lobes,
-                              bool& inputs_intact) {
+                              const std::vector<float>& inputs, const Lobes& lobes, bool& inputs_intact) {
   const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   vk::Buffer in = vk::Buffer::device_local(device, inputs.size() * sizeof(float), usage);
-  vk::Buffer lob = vk::Buffer::device_local(device, lobes.size() * sizeof(gpu::LobeParams), usage);
-  const std::size_t count = inputs.size() * lobes.size();
+  vk::Buffer lob = vk::Buffer::device_local(device, lobes.blocks.size(), usage);
+  const std::size_t count = inputs.size() * lobes.count();
   vk::Buffer out = vk::Buffer::device_local(device, count * sizeof(float), usage);
   in.upload(device, inputs);
-  lob.upload(device, lobes);
+  lob.upload_bytes(device, lobes.blocks.data(), lobes.blocks.size());
   out.fill_words(device, kSentinel);
 
   const vk::ShaderModule shader(device, std::vector<uint32_t>(spirv.begin(), spirv.end()));
@@ -66,7 +130,7 @@ std::vector<float> run_kernel(const vk::Device& device, std::span<const uint32_t
   desc.spec.add(0, static_cast<int32_t>(model)).add(1, kLocalSize);
   vk::ComputePipeline pipeline(device, shader, desc);
   VkDescriptorSet set = pipeline.allocate_set({in, lob, out});
-  const uint32_t grid[2] = {static_cast<uint32_t>(inputs.size()), static_cast<uint32_t>(lobes.size())};
+  const uint32_t grid[2] = {static_cast<uint32_t>(inputs.size()), static_cast<uint32_t>(lobes.count())};
   device.submit_and_wait([&](VkCommandBuffer cb) {
     vk::barrier::host_to_compute(cb);
     pipeline.bind(cb, set);
@@ -99,38 +163,22 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
                             bool& inputs_intact) {
   VariantResult r;
   r.variant = v;
-  std::vector<ModelInstance> refs;
-  std::vector<float> ns;
-  std::vector<gpu::LobeParams> lobes;
-  for (float n : g.shininess) {
-    auto ref = reference_instance(v, n, o.source);
-    if (!ref) {
-      ++r.skipped_n;
-      continue;
-    }
-    gpu::LobeParams p = gpu::lobe_params(*ref);
-    p.shape[0] = n;  // the fits variant clamps n itself
-    p.cubic[1] = static_cast<float>(p.cubic[1] * (1.0 + o.perturb_b1));
-    r.source = std::string(to_string(ref->source()));
-    refs.push_back(std::move(*ref));
-    ns.push_back(n);
-    lobes.push_back(p);
-  }
-  if (refs.empty()) return r;
+  const Lobes lobes = v.block == Block::pieces ? pieces_lobes(g, o) : model_lobes(v, g, o);
+  r.skipped_n = lobes.skipped_n;
+  r.source = lobes.source;
+  if (lobes.count() == 0) return r;
   const std::vector<float> inputs = inputs_for(v, g);
-  const auto spirv = !o.spirv_override.empty() ? std::span<const uint32_t>(o.spirv_override)
-                     : v.precision == Precision::fp32 ? gpu::embedded_spirv("evaluate.comp.spv")
-                                                      : gpu::embedded_spirv("evaluate_f16.comp.spv");
+  const auto spirv = !o.spirv_override.empty() ? std::span<const uint32_t>(o.spirv_override) : gpu::embedded_spirv(lobes.kernel);
   const std::vector<float> results =
       run_kernel(device, spirv, o.glsl_model_override.value_or(v.glsl_model), inputs, lobes, inputs_intact);
+  const std::vector<float>& ns = lobes.ns;
 
   const bool pow_model = v.reference == Model::blinn_phong || v.reference == Model::phong;
   r.absolute_target_met = true;
   std::vector<BandError> bands(std::size(Bands::edges) - 1);
   std::vector<double> sq(bands.size(), 0.0);
   std::vector<std::size_t> sq_count(bands.size(), 0);
-  for (std::size_t li = 0; li < refs.size(); ++li) {
-    const ModelInstance& ref = refs[li];
+  for (std::size_t li = 0; li < lobes.count(); ++li) {
     const double epi_u = epicenter_u(ns[li]);
     const std::size_t band = Bands::index(ns[li]);
     for (std::size_t xi = 0; xi < inputs.size(); ++xi) {
@@ -145,7 +193,7 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
         continue;
       }
       if (gpu < 0.0f || gpu > 1.0f) ++r.out_of_range;
-      const auto expected = expected_values(v, ref, inputs[xi]);
+      const auto expected = lobes.expected[li](inputs[xi]);
       double best_ratio = 1e300;
       const Expected* best = nullptr;
       for (const Expected& e : expected) {

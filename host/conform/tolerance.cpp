@@ -151,7 +151,52 @@ std::vector<Branch> branches(const Variant& v, const ModelInstance& ref) {
   return out;
 }
 
+// F_PIECES: the tolerance of piece i's value at s (its t = s - i), clamped as the shader does.
+Expected piece_expected(const CubicPieces& p, int i, double s) {
+  const double U = ulp(Precision::fp32), t = s - i;
+  const auto& a = p.t_coeff[static_cast<std::size_t>(i)];
+  double sum = 0.0, tk = 1.0;
+  for (double aj : a) {
+    sum += std::abs(aj) * tk;
+    tk *= std::abs(t);
+  }
+  const double dp = std::abs(a[1] + t * (2.0 * a[2] + 3.0 * t * a[3]));
+  const double value = std::clamp(cubic_piece(p, i, t), 0.0, 1.0);
+  return {value, U * (6.5 * sum + 3.5 * s * dp) + underflow_floor(Precision::fp32)};
+}
+
 }  // namespace
+
+std::vector<Expected> expected_pieces_values(const CubicPieces& p, float x) {
+  std::vector<Expected> out;
+  const double U = ulp(Precision::fp32), floor = underflow_floor(Precision::fp32);
+  auto add = [&](double c) {
+    const double u = lobe_u(clamp_cosine(c), p.n), s = u * p.k / p.u_tail;
+    if (!(u < p.u_tail)) {
+      out.push_back({0.0, floor});
+    } else {
+      out.push_back(piece_expected(p, std::clamp(static_cast<int>(s), 0, p.k - 1), s));
+    }
+  };
+  const double c = clamp_cosine(x);
+  add(c);
+  if (std::fpclassify(x) == FP_SUBNORMAL) add(0.0);
+  const double u = lobe_u(c, p.n), s = u * p.k / p.u_tail;
+  // s = u * scale carries 3.5 ULP (u 2, scale 0.5, product 1); the tail compares u (3 ULP with slack) with
+  // u_tail rounded to float (0.5 ULP).
+  const double slack = 4.0 * U * s;
+  for (int m = 1; m <= p.k; ++m) {
+    if (std::abs(s - m) > slack) continue;
+    if (m < p.k) {
+      out.push_back(piece_expected(p, s < m ? m : m - 1, s));  // the piece on the other side of boundary m
+    } else if (u < p.u_tail) {
+      out.push_back({0.0, floor});  // the GPU's u may be past the tail
+    } else {
+      out.push_back(piece_expected(p, p.k - 1, s));  // or before it
+    }
+  }
+  return out;
+}
 
 double ulp(Precision p) { return p == Precision::fp32 ? 0x1p-23 : 0x1p-10; }
 

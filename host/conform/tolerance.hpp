@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "conform/variants.hpp"
+#include "models/f_pieces.hpp"
 #include "models/model.hpp"
 
 namespace fcomb::conform {
@@ -23,6 +24,13 @@ struct Expected {
 // denormal (which may be flushed to 0), the reference on the other side. A result passes if it is within the
 // tolerance of any of them.
 std::vector<Expected> expected_values(const Variant& v, const ModelInstance& ref, float x);
+
+// The same for F_PIECES (float32 cosine x) with fit p: the reference cubic_pieces at x, plus, within the rounding
+// of s = u k / u_tail to a piece boundary (an integer), the neighbouring piece's value at the same s, and within
+// rounding of the tail the other side of the cut. Tolerance: u 2 ULP, the rounded scale 0.5, the product 1, so s
+// carries 3.5 ULP, which t = s - i (exact) carries absolutely, moving the cubic by |p'(t)| 3.5 ULP s; Horner on
+// the O(1) t-form as cubic_bound (6.5 ULP of sum |a_j| t^j).
+std::vector<Expected> expected_pieces_values(const CubicPieces& p, float x);
 
 // The reference input in double: c itself for fp32; for fp16, c = 1 - t with t rounded to float16 and clamped to
 // [0, 1] (NaN -> 1), as the shader does.

@@ -11,15 +11,24 @@ namespace fcomb::conform {
 
 enum class Precision { fp32, fp16 };
 
+// The parameter block a variant's kernel reads: FcombLobe (evaluate*.comp, every model in fcomb_specular) or
+// FcombPieces (evaluate_pieces.comp, F_PIECES, which has its own block and no Model of its own).
+enum class Block { lobe, pieces };
+
+// F_PIECES' conformance fits: fit_cubic_pieces at this target for each grid n.
+inline constexpr double kPiecesConformTarget = 1e-3;
+
 struct Variant {
   std::string name;  // "f_comb", "f_comb_fit", "f_comb_f16", ...
   int glsl_model;    // FCOMB_MODEL_* passed as the shader's specialization constant
   Precision precision;
-  Model reference;   // the C++ model the result is compared with
+  Model reference;   // the C++ model the result is compared with (Block::pieces: unused, f_kub; the reference is
+                     // the F_PIECES fit, fcomb::cubic_pieces)
   bool paper_fit_in_shader = false;  // coefficients computed in the shader from n (paper fits, n clamped to [5, 256])
+  Block block = Block::lobe;
 };
 
-// fp32: every model plus the in-shader fits variant; fp16: the polynomial models.
+// fp32: every model plus the in-shader fits variant and f_pieces; fp16: the polynomial models but F_PIECES.
 std::vector<Variant> all_variants(bool with_fp16);
 std::optional<Variant> find_variant(const std::string& name, bool with_fp16);
 

@@ -17,9 +17,7 @@ double lobe_at_u(double u, double n) { return u >= n ? 0.0 : std::pow(1.0 - u / 
 double piece_value(const CubicPieces& p, double u) {
   const double s = u * p.k / p.u_tail;
   const int i = std::clamp(static_cast<int>(std::min(s, 1e9)), 0, p.k - 1);
-  const double t = s - i;
-  const auto& b = p.t_coeff[static_cast<std::size_t>(i)];
-  return b[0] + t * (b[1] + t * (b[2] + t * b[3]));
+  return cubic_piece(p, i, s - i);
 }
 
 double measured_error(const CubicPieces& p) {
@@ -50,6 +48,17 @@ CubicPieces fit_with(int k, double n, double u_tail) {
 }
 
 }  // namespace
+
+double cubic_piece(const CubicPieces& p, int i, double t) {
+  const auto& b = p.t_coeff[static_cast<std::size_t>(i)];
+  return b[0] + t * (b[1] + t * (b[2] + t * b[3]));
+}
+
+double max_piece_jump(const CubicPieces& p) {
+  double worst = 0.0;
+  for (int i = 0; i + 1 < p.k; ++i) worst = std::max(worst, std::abs(cubic_piece(p, i, 1.0) - cubic_piece(p, i + 1, 0.0)));
+  return worst;
+}
 
 CubicPieces fit_cubic_pieces(double n, double target) {
   require_shininess(n, kMinShininess, kMaxShininess, "F_PIECES");

@@ -28,4 +28,12 @@ CubicPieces fit_cubic_pieces(double n, double target = 1e-3);
 // The model: the shader's comparisons (index clamped to [0, k - 1]; u < u_tail ? max(piece, 0) : 0), c clamped.
 double cubic_pieces(double c, const CubicPieces& p);
 
+// Piece i's cubic a0 + t (a1 + t (a2 + t a3)) at local t, unclamped (i in [0, k - 1]; the conformance harness
+// evaluates the neighbouring piece where the GPU's index may round the other way).
+double cubic_piece(const CubicPieces& p, int i, double t);
+
+// The largest |piece i at t = 1 - piece i + 1 at t = 0| (the pieces are separate minimax fits, so they need not
+// meet exactly; 0 for k = 1).
+double max_piece_jump(const CubicPieces& p);
+
 }  // namespace fcomb

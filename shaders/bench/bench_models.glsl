@@ -1,7 +1,8 @@
 #ifndef FCOMB_BENCH_MODELS_GLSL
 #define FCOMB_BENCH_MODELS_GLSL
 // Model ids the benchmark adds to the library's FCOMB_MODEL_*: the loop-overhead baseline and F_COMB's
-// alternative forms.
+// alternative forms. F_PIECES has its own block and kernel (throughput_pieces.comp); its ids are here so the
+// benchmark's id space stays in one place.
 #include "fcomb/specular.glsl"
 #include "f_comb_forms.glsl"
 
@@ -9,6 +10,8 @@
 #define FCOMB_BENCH_F_COMB_BRANCH 101
 #define FCOMB_BENCH_F_COMB_BOTH 102
 #define FCOMB_BENCH_F_COMB_BOTH_U 103
+#define FCOMB_BENCH_F_PIECES 110        // block read from the buffer at each evaluation (computed-index load)
+#define FCOMB_BENCH_F_PIECES_LOCAL 111  // block copied once per invocation before the loop
 
 float fcomb_bench_model(int model, float c, FcombLobe lobe) {
   switch (model) {

@@ -6,10 +6,19 @@
 
 layout(local_size_x = 64) in;
 layout(std430, binding = 0) readonly buffer Cosines { float cosines[]; };
+#if OPCOUNT_MODEL == FCOMB_BENCH_F_PIECES || OPCOUNT_MODEL == FCOMB_BENCH_F_PIECES_LOCAL
+#include "fcomb/f_pieces.glsl"
+layout(std430, binding = 1) readonly buffer Lobes { FcombPieces lobes[]; };
+#else
 layout(std430, binding = 1) readonly buffer Lobes { FcombLobe lobes[]; };
+#endif
 layout(std430, binding = 2) writeonly buffer Results { float results[]; };
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
+#if OPCOUNT_MODEL == FCOMB_BENCH_F_PIECES || OPCOUNT_MODEL == FCOMB_BENCH_F_PIECES_LOCAL
+  results[i] = fcomb_f_pieces(cosines[i], lobes[0]);
+#else
   results[i] = fcomb_bench_model(OPCOUNT_MODEL, cosines[i], lobes[0]);
+#endif
 }

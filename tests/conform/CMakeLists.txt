@@ -3,6 +3,8 @@ fcomb_add_spirv(fcomb_conform_test_shaders FCOMB_CONFORM_TEST_SPV
   shaders/broken_no_cosine_clamp.comp
   shaders/broken_no_result_clamp.comp
   shaders/broken_skips_writes.comp
+  shaders/broken_pieces_off_by_one.comp
+  shaders/broken_pieces_no_result_clamp.comp
   INCLUDE_DIRS ${FCOMB_GLSL_INCLUDE_DIR}
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
 )

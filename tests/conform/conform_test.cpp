@@ -6,6 +6,8 @@
 #include <cmath>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "conform/harness.hpp"
 #include "conform/tolerance.hpp"
 #include "fcomb/vk/device.hpp"
@@ -34,7 +36,7 @@ class Conform : public test::LavapipeTest {
 // The full default grid, every variant: what `fcomb conform` runs.
 TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
   const ConformReport r = run_conformance(*device_, ConformOptions{});
-  ASSERT_EQ(r.results.size(), 15u);  // 9 models + in-shader fits + 5 float16
+  ASSERT_EQ(r.results.size(), 16u);  // 9 models + in-shader fits + f_pieces + 5 float16
   for (const auto& v : r.results) {
     EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
     EXPECT_EQ(v.checked, r.cosines * r.shininess + (v.variant.precision == Precision::fp16 ? 3 * r.shininess : 0));
@@ -108,6 +110,53 @@ TEST_F(Conform, FailsWhenResultsAreNotWritten) {
   EXPECT_EQ(r.results.at(0).failures, 0u);  // what was written is right: only the sentinel catches it
 }
 
+// F_PIECES runs on the same harness with its own block and kernel; wrong kernels and a perturbed block fail.
+TEST_F(Conform, PiecesPassAndReadTheirOwnBlock) {
+  const ConformReport r = run_conformance(*device_, small({"f_pieces"}));
+  ASSERT_EQ(r.results.size(), 1u);
+  const VariantResult& v = r.results[0];
+  EXPECT_TRUE(r.passed()) << v.failures << " failures, ratio " << v.max_tolerance_ratio;
+  EXPECT_EQ(v.skipped_n, 0u);
+  EXPECT_EQ(v.checked, r.cosines * r.shininess);
+  EXPECT_LE(v.max_abs_vs_reference, kAbsoluteTarget);
+  // It approximates c^n within the fit's target (1e-3) in every band.
+  ASSERT_FALSE(v.bands.empty());
+  for (const auto& b : v.bands) EXPECT_LE(b.max_abs, 1.0e-3 + 1e-5) << b.band;
+}
+
+TEST_F(Conform, PiecesFailOnAnOffByOneIndex) {
+  ConformOptions o = small({"f_pieces"});
+  o.spirv_override = kernel("broken_pieces_off_by_one.comp.spv");
+  const ConformReport r = run_conformance(*device_, o);
+  RecordProperty("failures", static_cast<int>(r.results.at(0).failures));
+  RecordProperty("out_of_range", static_cast<int>(r.results.at(0).out_of_range));
+  RecordProperty("max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
+  EXPECT_FALSE(r.passed());
+  EXPECT_GT(r.results.at(0).failures, 1000u);
+}
+
+TEST_F(Conform, PiecesFailOnAMissingResultClamp) {
+  ConformOptions o = small({"f_pieces"});
+  o.spirv_override = kernel("broken_pieces_no_result_clamp.comp.spv");
+  const ConformReport r = run_conformance(*device_, o);
+  RecordProperty("failures", static_cast<int>(r.results.at(0).failures));
+  RecordProperty("out_of_range", static_cast<int>(r.results.at(0).out_of_range));
+  RecordProperty("max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
+  EXPECT_FALSE(r.passed());
+  EXPECT_GT(r.results.at(0).out_of_range, 0u);
+}
+
+TEST_F(Conform, PiecesFailOnACoefficientPerturbedBy1e4) {
+  ConformOptions o = small({"f_pieces"});
+  o.perturb_b1 = 1e-4;
+  const ConformReport r = run_conformance(*device_, o);
+  RecordProperty("failures", static_cast<int>(r.results.at(0).failures));
+  RecordProperty("out_of_range", static_cast<int>(r.results.at(0).out_of_range));
+  RecordProperty("max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
+  EXPECT_FALSE(r.passed());
+  EXPECT_GT(r.results.at(0).failures, 0u);
+}
+
 TEST_F(Conform, UnknownVariantIsRejected) {
   EXPECT_THROW(run_conformance(*device_, small({"f_cube"})), std::invalid_argument);
 }
@@ -136,6 +185,24 @@ TEST(Tolerance, ThresholdsAcceptEitherSide) {
   const float c = static_cast<float>(1.0 - m.comb()->u_connect);
   EXPECT_EQ(expected_values(comb, m, c).size(), 2u);
   EXPECT_EQ(expected_values(comb, m, 0.99f).size(), 1u);
+}
+
+TEST(Tolerance, PieceBoundariesAcceptEitherPiece) {
+  // Small n: the float grid of c near the first boundary (s = 1) is finer than its rounding slack, so the nearest
+  // float lands within it (at large n it is coarser and never does).
+  CubicPieces p;
+  for (double n : {2.0, 3.0, 5.0, 8.0}) {
+    p = fit_cubic_pieces(n, kPiecesConformTarget);
+    if (p.k >= 2) break;
+  }
+  ASSERT_GE(p.k, 2);
+  const double h = p.u_tail / p.k;
+  const auto e = expected_pieces_values(p, static_cast<float>(1.0 - h / p.n));
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_LE(std::abs(e[0].value - e[1].value), 2.0 * p.max_error);  // at most the jump between the two pieces
+  EXPECT_GT(e[0].tolerance, 0.0);
+  EXPECT_LT(e[0].tolerance, 2e-6);
+  EXPECT_EQ(expected_pieces_values(p, static_cast<float>(1.0 - 0.5 * h / p.n)).size(), 1u);
 }
 
 }  // namespace

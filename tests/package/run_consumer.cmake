@@ -22,7 +22,7 @@ file(GLOB_RECURSE config RELATIVE ${prefix} ${prefix}/*/cmake/fcomb/fcombConfig.
 if(NOT archive OR NOT config)
   message(FATAL_ERROR "install lacks libfcomb_models.a or fcombConfig.cmake")
 endif()
-foreach(f include/fcomb/models/model.hpp include/fcomb/models/domain.hpp include/fcomb/gpu/lobe_params.hpp
+foreach(f include/fcomb/models/model.hpp include/fcomb/models/domain.hpp include/fcomb/gpu/lobe_params.hpp include/fcomb/gpu/pieces_params.hpp
           share/fcomb/glsl/fcomb/specular.glsl share/fcomb/glsl/fcomb/lobe.glsl share/fcomb/glsl/fcomb/f16.glsl
           share/fcomb/glsl/fcomb.glsl share/fcomb/glsl/fcomb_f16.glsl bin/fcomb share/doc/fcomb/engine-integration.md)
   if(NOT EXISTS ${prefix}/${f})
