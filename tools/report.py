@@ -26,12 +26,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 PROG = "report"
 # The error of these benchmark kernels is that of another variant: same function, other formulation.
-SAME_FUNCTION = {"f_comb_branch": "f_comb", "f_comb_both": "f_comb", "f_comb_both_u": "f_comb", "f_pieces_local": "f_pieces"}
+SAME_FUNCTION = {"f_comb_branch": "f_comb", "f_comb_both": "f_comb", "f_comb_both_u": "f_comb"}
 LABEL = {
     "blinn_phong": "pow (exact)", "schlick": "Schlick", "spherical_gaussian": "sph. Gaussian", "f_kv": "F_KV",
     "f_kub": "F_KUB", "f_kub2": "F_KUB2", "f_comb": "F_COMB", "f_comb_branch": "F_COMB (branch)",
     "f_comb_both": "F_COMB (both sides)", "f_comb_both_u": "F_COMB (both sides, u)", "f_comb_fit": "F_COMB (fits in shader)", "f_comb_minimax": "F_COMB minimax (fcomb)",
-    "f_pieces": "F_PIECES (fcomb)", "f_pieces_local": "F_PIECES (block in registers)", "f_kv_f16": "F_KV fp16",
+    "f_pieces": "F_PIECES (fcomb)", "f_pieces_indexed": "F_PIECES (indexed load)", "f_kv_f16": "F_KV fp16",
     "f_kub_f16": "F_KUB fp16", "f_kub2_f16": "F_KUB2 fp16", "f_comb_f16": "F_COMB fp16",
 }
 

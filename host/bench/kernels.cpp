@@ -6,7 +6,7 @@ namespace fcomb::bench {
 namespace {
 
 constexpr int kEmpty = 100, kFcombBranch = 101, kFcombBoth = 102, kFcombBothU = 103;  // shaders/bench/bench_models.glsl
-constexpr int kPieces = 110, kPiecesLocal = 111;
+constexpr int kPieces = 110, kPiecesIndexed = 111;
 
 }  // namespace
 
@@ -26,8 +26,8 @@ std::vector<Kernel> all_kernels(bool with_fp16) {
       {"f_comb_both_u", kFcombBothU, false, Model::f_comb, "both sides evaluated in u, result selected"},
       {"f_comb_fit", gpu::kGlslModelFcombFit, false, Model::f_comb, "coefficients from n in the shader"},
       {"f_comb_minimax", glsl_model_id(Model::f_comb_minimax), false, Model::f_comb_minimax, "fcomb's minimax fit, F_COMB's code"},
-      {"f_pieces", kPieces, false, Model::f_kub, "k cubic pieces (1e-3), coefficients read from the buffer by the computed index", true},
-      {"f_pieces_local", kPiecesLocal, false, Model::f_kub, "k cubic pieces (1e-3), block copied once per invocation", true},
+      {"f_pieces", kPieces, false, Model::f_kub, "k cubic pieces (1e-3), block in registers, coefficients by selects", true},
+      {"f_pieces_indexed", kPiecesIndexed, false, Model::f_kub, "k cubic pieces (1e-3), coeff[i] loaded from the buffer per evaluation", true},
   };
   if (with_fp16) {
     for (Model m : {Model::f_kv, Model::f_kub, Model::f_kub2, Model::f_comb}) {

@@ -20,7 +20,7 @@ inline constexpr double kPiecesConformTarget = 1e-3;
 
 struct Variant {
   std::string name;  // "f_comb", "f_comb_fit", "f_comb_f16", ...
-  int glsl_model;    // FCOMB_MODEL_* passed as the shader's specialization constant
+  int glsl_model;    // FCOMB_MODEL_* passed as the shader's specialization constant (Block::pieces: the entry point)
   Precision precision;
   Model reference;   // the C++ model the result is compared with (Block::pieces: unused, f_kub; the reference is
                      // the F_PIECES fit, fcomb::cubic_pieces)

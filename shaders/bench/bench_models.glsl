@@ -10,8 +10,8 @@
 #define FCOMB_BENCH_F_COMB_BRANCH 101
 #define FCOMB_BENCH_F_COMB_BOTH 102
 #define FCOMB_BENCH_F_COMB_BOTH_U 103
-#define FCOMB_BENCH_F_PIECES 110        // block read from the buffer at each evaluation (computed-index load)
-#define FCOMB_BENCH_F_PIECES_LOCAL 111  // block copied once per invocation before the loop
+#define FCOMB_BENCH_F_PIECES 110          // fcomb_f_pieces on the block copied once per invocation (selects)
+#define FCOMB_BENCH_F_PIECES_INDEXED 111  // fcomb_f_pieces_at with coeff[i] loaded from the buffer (computed index)
 
 float fcomb_bench_model(int model, float c, FcombLobe lobe) {
   switch (model) {

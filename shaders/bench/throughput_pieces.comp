@@ -1,9 +1,9 @@
 #version 450
-// throughput.comp for F_PIECES, which reads its own block (FcombPieces). FCOMB_BENCH_F_PIECES passes the
-// material's block straight from the buffer at every evaluation, so the computed-index read of coeff[i] is part
-// of the timed cost (what an engine's shader does with a per-material UBO/SSBO entry); FCOMB_BENCH_F_PIECES_LOCAL
-// copies the block once per invocation first, as throughput.comp does for FcombLobe. Same bindings, push
-// constants, loop and drift as throughput.comp.
+// throughput.comp for F_PIECES, which reads its own block (FcombPieces). FCOMB_BENCH_F_PIECES copies the block
+// once per invocation, as throughput.comp does for FcombLobe, and calls fcomb_f_pieces (coefficients by selects).
+// FCOMB_BENCH_F_PIECES_INDEXED loads coeff[i] from the buffer at every evaluation with the computed index
+// (fcomb_f_pieces_index / fcomb_f_pieces_at), so that memory access is part of the timed cost, as in an engine's
+// shader reading its per-material UBO/SSBO entry. Same bindings, push constants, loop and drift as throughput.comp.
 #extension GL_GOOGLE_include_directive : require
 #include "bench_models.glsl"
 #include "fcomb/f_pieces.glsl"
@@ -21,7 +21,11 @@ layout(push_constant) uniform Params {
 } params;
 
 float model(float c, FcombPieces local) {
-  return FCOMB_MODEL == FCOMB_BENCH_F_PIECES_LOCAL ? fcomb_f_pieces(c, local) : fcomb_f_pieces(c, lobes[0]);
+  if (FCOMB_MODEL == FCOMB_BENCH_F_PIECES_INDEXED) {
+    int k = fcomb_f_pieces_index(c, local.shape);
+    return fcomb_f_pieces_at(c, local.shape, k, lobes[0].coeff[k]);
+  }
+  return fcomb_f_pieces(c, local);
 }
 
 void main() {

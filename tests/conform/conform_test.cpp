@@ -36,7 +36,7 @@ class Conform : public test::LavapipeTest {
 // The full default grid, every variant: what `fcomb conform` runs.
 TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
   const ConformReport r = run_conformance(*device_, ConformOptions{});
-  ASSERT_EQ(r.results.size(), 16u);  // 9 models + in-shader fits + f_pieces + 5 float16
+  ASSERT_EQ(r.results.size(), 17u);  // 9 models + in-shader fits + 2 f_pieces entry points + 5 float16
   for (const auto& v : r.results) {
     EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
     EXPECT_EQ(v.checked, r.cosines * r.shininess + (v.variant.precision == Precision::fp16 ? 3 * r.shininess : 0));
@@ -112,16 +112,18 @@ TEST_F(Conform, FailsWhenResultsAreNotWritten) {
 
 // F_PIECES runs on the same harness with its own block and kernel; wrong kernels and a perturbed block fail.
 TEST_F(Conform, PiecesPassAndReadTheirOwnBlock) {
-  const ConformReport r = run_conformance(*device_, small({"f_pieces"}));
-  ASSERT_EQ(r.results.size(), 1u);
-  const VariantResult& v = r.results[0];
-  EXPECT_TRUE(r.passed()) << v.failures << " failures, ratio " << v.max_tolerance_ratio;
-  EXPECT_EQ(v.skipped_n, 0u);
-  EXPECT_EQ(v.checked, r.cosines * r.shininess);
-  EXPECT_LE(v.max_abs_vs_reference, kAbsoluteTarget);
-  // It approximates c^n within the fit's target (1e-3) in every band.
-  ASSERT_FALSE(v.bands.empty());
-  for (const auto& b : v.bands) EXPECT_LE(b.max_abs, 1.0e-3 + 1e-5) << b.band;
+  const ConformReport r = run_conformance(*device_, small({"f_pieces", "f_pieces_indexed"}));
+  ASSERT_EQ(r.results.size(), 2u);
+  EXPECT_TRUE(r.passed());
+  for (const VariantResult& v : r.results) {
+    EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
+    EXPECT_EQ(v.skipped_n, 0u);
+    EXPECT_EQ(v.checked, r.cosines * r.shininess);
+    EXPECT_LE(v.max_abs_vs_reference, kAbsoluteTarget);
+    // It approximates c^n within the fit's target (1e-3) in every band.
+    ASSERT_FALSE(v.bands.empty());
+    for (const auto& b : v.bands) EXPECT_LE(b.max_abs, 1.0e-3 + 1e-5) << v.variant.name << " " << b.band;
+  }
 }
 
 TEST_F(Conform, PiecesFailOnAnOffByOneIndex) {

@@ -22,7 +22,7 @@ endif()
 get_target_property(glsl_root fcomb::fcomb FCOMB_GLSL_INCLUDE_DIR)
 find_program(GLSLC glslc REQUIRED)
 set(spirv)
-foreach(shader specular.comp single_file.comp)
+foreach(shader specular.comp single_file.comp pieces.comp)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${shader}.spv)
   add_custom_command(
     OUTPUT ${out}

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include <fcomb/gpu/lobe_params.hpp>  // fcomb::gpu::LobeParams, lobe_params, glsl_model_id
+#include <fcomb/gpu/pieces_params.hpp>  // fcomb::gpu::PiecesParams, pieces_params (and fit_cubic_pieces)
 #include <fcomb/models/domain.hpp>    // fcomb::DomainError
 #include <fcomb/models/model.hpp>     // fcomb::ModelInstance, Model, to_string, parse_model
 
@@ -42,7 +43,14 @@ int main() {
   } catch (const fcomb::DomainError& e) {
     std::printf("  n = 0 -> fcomb::DomainError: %s\n", e.what());
   }
-  const bool ok = block.shape[0] == 80.0f && spec_constant == 7 && comb(1.0) == 1.0 && block.shape[2] > 0.0f;
+  // F_PIECES (pieces.comp): its own 144-byte block, `uniform PiecesMaterials { FcombPieces pieces[16]; }`.
+  const fcomb::CubicPieces fit = fcomb::fit_cubic_pieces(80.0, 1e-3);
+  const fcomb::gpu::PiecesParams pieces = fcomb::gpu::pieces_params(fit);
+  static_assert(sizeof(std::array<fcomb::gpu::PiecesParams, 16>) == 16 * 144);
+  std::printf("f_pieces n = 80: k = %d, max error %.2g, shape = %.9g %.9g %.9g %.9g   (n, u_tail, k/u_tail, k)\n",
+              fit.k, fit.max_error, pieces.shape[0], pieces.shape[1], pieces.shape[2], pieces.shape[3]);
+  const bool ok = block.shape[0] == 80.0f && spec_constant == 7 && comb(1.0) == 1.0 && block.shape[2] > 0.0f &&
+                  fit.max_error <= 1e-3 && pieces.shape[3] == static_cast<float>(fit.k);
   std::printf(ok ? "consumer: ok\n" : "consumer: unexpected values\n");
   return ok ? 0 : 1;
 }
