@@ -12,6 +12,7 @@
 #include "bench/host_cost.hpp"
 #include "bench/opcount.hpp"
 #include "bench/throughput.hpp"
+#include "models/f_pieces.hpp"
 #include "fcomb/vk/device.hpp"
 #include "fcomb/vk/instance.hpp"
 
@@ -39,8 +40,11 @@ TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
     // The checksum is the sum over invocations and iterations of the model: recompute it on the CPU.
     if (k.kernel.name == "empty") continue;
     // Every kernel computes its coefficients' model (F_COMB's other forms are F_COMB), except the in-shader fits.
-    const ModelInstance ref = k.kernel.name == "f_comb_fit" ? ModelInstance(Model::f_comb, 80.0, CoeffSource::paper_fit)
-                                                            : ModelInstance(k.kernel.coefficients, 80.0);
+    // F_PIECES computes the fit at 1e-3 (host/bench/throughput.cpp).
+    const ModelInstance model = k.kernel.name == "f_comb_fit" ? ModelInstance(Model::f_comb, 80.0, CoeffSource::paper_fit)
+                                                              : ModelInstance(k.kernel.coefficients, 80.0);
+    const CubicPieces pieces = fit_cubic_pieces(80.0, 1e-3);
+    auto ref = [&](double c) { return k.kernel.pieces ? cubic_pieces(c, pieces) : model(c); };
     double expected = 0.0;
     // Four chains per invocation, offset by quarter steps (shaders/bench/throughput.comp), one pass of 4.
     for (float c0 : cosines) {
@@ -51,6 +55,7 @@ TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
   }
   const std::string table = throughput_table(r);
   EXPECT_NE(table.find("| f_comb_branch |"), std::string::npos);
+  EXPECT_NE(table.find("| f_pieces |"), std::string::npos);
 }
 
 TEST(BenchOps, CountsComeFromTheSpirv) {
@@ -61,6 +66,15 @@ TEST(BenchOps, CountsComeFromTheSpirv) {
   EXPECT_EQ(comb.transcendental, 0);
   EXPECT_GE(comb.fma + comb.add_mul, 3);  // at least the three Horner steps
   EXPECT_LT(empty.total(), comb.total());
+  // F_PIECES: the index's float-to-int and int-to-float and its integer clamp are counted; the by-value entry
+  // point's seven vec4 selects too (each OpSelect once).
+  for (const char* spv : {"opcount_110.spv", "opcount_111.spv"}) {
+    const OpCounts pieces = count_ops(gpu::bench_spirv(spv));
+    EXPECT_GE(pieces.convert, 2) << spv;
+    EXPECT_GE(pieces.min_max_clamp, 2) << spv;  // the index clamp and the result clamp
+    EXPECT_EQ(pieces.transcendental, 0) << spv;
+  }
+  EXPECT_GE(count_ops(gpu::bench_spirv("opcount_110.spv")).select, 7);
   EXPECT_THROW(count_ops(std::vector<uint32_t>{1, 2, 3}), std::invalid_argument);
 }
 
