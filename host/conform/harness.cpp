@@ -60,6 +60,7 @@ struct Lobes {
   std::string source;
   std::size_t skipped_n = 0;
   const char* kernel = "evaluate.comp.spv";
+  std::vector<float> extra_inputs;  // the variant's own hard inputs, appended to the grid's (checked for every lobe)
   std::size_t count() const { return ns.size(); }
   template <typename T>
   void add_block(const T& block) {
@@ -102,6 +103,19 @@ Lobes pieces_lobes(const Grid& g, const ConformOptions& o) {
     } catch (const DomainError&) {
       ++l.skipped_n;
       continue;
+    }
+    // Hard inputs: the floats nearest each piece boundary and the tail (u = m u_tail / k), and two neighbours on
+    // either side, where the GPU's index may round to the other piece.
+    for (int m = 1; m <= fit.k; ++m) {
+      const float c0 = static_cast<float>(1.0 - m * (fit.u_tail / fit.k) / fit.n);
+      float lo = c0, hi = c0;
+      l.extra_inputs.push_back(c0);
+      for (int j = 0; j < 2; ++j) {
+        lo = std::nextafter(lo, 0.0f);
+        hi = std::nextafter(hi, 1.0f);
+        l.extra_inputs.push_back(lo);
+        l.extra_inputs.push_back(hi);
+      }
     }
     gpu::PiecesParams p = gpu::pieces_params(fit);
     for (auto& a : p.coeff) a[1] = static_cast<float>(a[1] * (1.0 + o.perturb_b1));
@@ -167,7 +181,9 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
   r.skipped_n = lobes.skipped_n;
   r.source = lobes.source;
   if (lobes.count() == 0) return r;
-  const std::vector<float> inputs = inputs_for(v, g);
+  std::vector<float> inputs = inputs_for(v, g);
+  inputs.insert(inputs.end(), lobes.extra_inputs.begin(), lobes.extra_inputs.end());
+  r.inputs = inputs.size();
   const auto spirv = !o.spirv_override.empty() ? std::span<const uint32_t>(o.spirv_override) : gpu::embedded_spirv(lobes.kernel);
   const std::vector<float> results =
       run_kernel(device, spirv, o.glsl_model_override.value_or(v.glsl_model), inputs, lobes, inputs_intact);
@@ -204,6 +220,8 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
         }
       }
       r.max_tolerance_ratio = std::max(r.max_tolerance_ratio, best_ratio);
+      if (expected.size() > 1) ++r.either_side;
+      if (best_ratio <= 1.0 && std::abs(gpu - expected[0].value) > expected[0].tolerance) ++r.other_side;
       if (best_ratio > 1.0) {
         ++r.failures;
         keep_worst(r.worst, {inputs[xi], ns[li], gpu, best->value, best->tolerance}, o.worst);

@@ -43,12 +43,15 @@ struct BandError {
 struct VariantResult {
   Variant variant;
   std::string source;                  // coefficient source actually used
+  std::size_t inputs = 0;              // inputs per lobe: the grid's (fp16: plus its hard t), plus the variant's own
   std::size_t checked = 0;
   std::size_t failures = 0;            // outside every acceptable value's tolerance
   std::size_t unwritten = 0;           // results still holding the sentinel
   std::size_t non_finite = 0;          // NaN or inf results
   std::size_t out_of_range = 0;        // results outside [0, 1]
   std::size_t skipped_n = 0;           // shininess values the source does not cover
+  std::size_t either_side = 0;         // results with more than one acceptable value (threshold, denormal, boundary)
+  std::size_t other_side = 0;          // of those, results only the other side's value explains (the GPU took it)
   double max_abs_vs_reference = 0.0;   // over inputs away from branch thresholds
   double max_tolerance_ratio = 0.0;    // max |gpu - expected| / tolerance
   bool absolute_target_met = true;     // fp32 non-pow models: max_abs_vs_reference <= 2e-6

@@ -76,6 +76,8 @@ nlohmann::json to_json(const ConformReport& r) {
                          {"non_finite", v.non_finite},
                          {"out_of_range", v.out_of_range},
                          {"skipped_n", v.skipped_n},
+                         {"either_side", v.either_side},
+                         {"other_side", v.other_side},
                          {"max_abs_vs_reference", v.max_abs_vs_reference},
                          {"max_tolerance_ratio", v.max_tolerance_ratio},
                          {"absolute_target_met", v.absolute_target_met},

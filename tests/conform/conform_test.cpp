@@ -39,7 +39,14 @@ TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
   ASSERT_EQ(r.results.size(), 17u);  // 9 models + in-shader fits + 2 f_pieces entry points + 5 float16
   for (const auto& v : r.results) {
     EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
-    EXPECT_EQ(v.checked, r.cosines * r.shininess + (v.variant.precision == Precision::fp16 ? 3 * r.shininess : 0));
+    EXPECT_EQ(v.checked, v.inputs * r.shininess) << v.variant.name;
+    // The grid's inputs, plus float16's three hard t, plus F_PIECES' 5 per piece boundary per lobe.
+    const std::size_t own = v.variant.precision == Precision::fp16 ? 3 : v.variant.block == Block::pieces ? 5 * r.shininess : 0;
+    if (v.variant.block == Block::pieces) {
+      EXPECT_GT(v.inputs, r.cosines + own) << v.variant.name;  // at least one boundary (the tail) per lobe, most 2-5
+    } else {
+      EXPECT_EQ(v.inputs, r.cosines + own) << v.variant.name;
+    }
     EXPECT_EQ(v.unwritten, 0u);
     EXPECT_EQ(v.non_finite, 0u);
   }
@@ -118,7 +125,10 @@ TEST_F(Conform, PiecesPassAndReadTheirOwnBlock) {
   for (const VariantResult& v : r.results) {
     EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
     EXPECT_EQ(v.skipped_n, 0u);
-    EXPECT_EQ(v.checked, r.cosines * r.shininess);
+    EXPECT_EQ(v.checked, v.inputs * r.shininess);
+    EXPECT_GT(v.inputs, r.cosines);  // the boundary inputs
+    // The either-piece rule is exercised: some boundary inputs have two acceptable values.
+    EXPECT_GT(v.either_side, 0u) << v.variant.name;
     EXPECT_LE(v.max_abs_vs_reference, kAbsoluteTarget);
     // It approximates c^n within the fit's target (1e-3) in every band.
     ASSERT_FALSE(v.bands.empty());
@@ -130,9 +140,9 @@ TEST_F(Conform, PiecesFailOnAnOffByOneIndex) {
   ConformOptions o = small({"f_pieces"});
   o.spirv_override = kernel("broken_pieces_off_by_one.comp.spv");
   const ConformReport r = run_conformance(*device_, o);
-  RecordProperty("failures", static_cast<int>(r.results.at(0).failures));
-  RecordProperty("out_of_range", static_cast<int>(r.results.at(0).out_of_range));
-  RecordProperty("max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
+  RecordProperty("harness_failures", static_cast<int>(r.results.at(0).failures));
+  RecordProperty("harness_out_of_range", static_cast<int>(r.results.at(0).out_of_range));
+  RecordProperty("harness_max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
   EXPECT_FALSE(r.passed());
   EXPECT_GT(r.results.at(0).failures, 1000u);
 }
@@ -141,9 +151,9 @@ TEST_F(Conform, PiecesFailOnAMissingResultClamp) {
   ConformOptions o = small({"f_pieces"});
   o.spirv_override = kernel("broken_pieces_no_result_clamp.comp.spv");
   const ConformReport r = run_conformance(*device_, o);
-  RecordProperty("failures", static_cast<int>(r.results.at(0).failures));
-  RecordProperty("out_of_range", static_cast<int>(r.results.at(0).out_of_range));
-  RecordProperty("max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
+  RecordProperty("harness_failures", static_cast<int>(r.results.at(0).failures));
+  RecordProperty("harness_out_of_range", static_cast<int>(r.results.at(0).out_of_range));
+  RecordProperty("harness_max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
   EXPECT_FALSE(r.passed());
   EXPECT_GT(r.results.at(0).out_of_range, 0u);
 }
@@ -152,9 +162,9 @@ TEST_F(Conform, PiecesFailOnACoefficientPerturbedBy1e4) {
   ConformOptions o = small({"f_pieces"});
   o.perturb_b1 = 1e-4;
   const ConformReport r = run_conformance(*device_, o);
-  RecordProperty("failures", static_cast<int>(r.results.at(0).failures));
-  RecordProperty("out_of_range", static_cast<int>(r.results.at(0).out_of_range));
-  RecordProperty("max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
+  RecordProperty("harness_failures", static_cast<int>(r.results.at(0).failures));
+  RecordProperty("harness_out_of_range", static_cast<int>(r.results.at(0).out_of_range));
+  RecordProperty("harness_max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
   EXPECT_FALSE(r.passed());
   EXPECT_GT(r.results.at(0).failures, 0u);
 }

@@ -41,7 +41,7 @@ int fcomb_f_pieces_index(float c, vec4 shape) {
 // for s in [i, 2i], t = s for i = 0; a compiler may fuse it with s = u scale into one fma, which is closer still).
 // Near an integer s the GPU may take the neighbouring piece; that moves the result by at most the jump there
 // (<= 2 E). Error vs the double formula (float32): t carries ~3.5 ULP of s (<= 8) absolutely, Horner on O(1)
-// terms: 2.5e-7 measured on lavapipe (`fcomb conform`, variants f_pieces and f_pieces_indexed; 0.22 of the derived
+// terms: 2.5e-7 measured on lavapipe (`fcomb conform`, variants f_pieces and f_pieces_indexed; 0.24 of the derived
 // tolerance). Cost (with the index's u shared once inlined): 1 mul, 1 i2f, 1 sub, 3 mad, 1 clamp, 1 cmp,
 // 1 select. fp16: none. s in [4, 8) rounds to 2^-8 in float16, so t carries up to 2^-9 absolute, which the
 // pieces' slopes (|dp/dt| = h |d c^n / du| up to ~1.5) turn into ~3e-3, three times the 1e-3 this model exists
