@@ -22,7 +22,7 @@ file(GLOB_RECURSE config RELATIVE ${prefix} ${prefix}/*/cmake/fcomb/fcombConfig.
 if(NOT archive OR NOT config)
   message(FATAL_ERROR "install lacks libfcomb_models.a or fcombConfig.cmake")
 endif()
-foreach(f include/fcomb/models/model.hpp include/fcomb/models/domain.hpp include/fcomb/gpu/lobe_params.hpp
+foreach(f include/fcomb/models/model.hpp include/fcomb/models/domain.hpp include/fcomb/gpu/lobe_params.hpp include/fcomb/gpu/pieces_params.hpp
           share/fcomb/glsl/fcomb/specular.glsl share/fcomb/glsl/fcomb/lobe.glsl share/fcomb/glsl/fcomb/f16.glsl
           share/fcomb/glsl/fcomb.glsl share/fcomb/glsl/fcomb_f16.glsl bin/fcomb share/doc/fcomb/engine-integration.md)
   if(NOT EXISTS ${prefix}/${f})
@@ -52,7 +52,7 @@ if(found EQUAL -1)
   message(FATAL_ERROR "fcomb_GLSL_INCLUDE_DIR does not point into the prefix:\n${last_output}")
 endif()
 run("building the consumer" ${CMAKE_COMMAND} --build ${WORK}/build)
-foreach(spv specular.comp.spv single_file.comp.spv)
+foreach(spv specular.comp.spv single_file.comp.spv pieces.comp.spv)
   if(NOT EXISTS ${WORK}/build/${spv})
     message(FATAL_ERROR "the consumer build did not compile ${spv}")
   endif()
