@@ -1,18 +1,23 @@
 #!/usr/bin/env bash
 # The main job on the bundled scenes: build fcomb, reproduce the paper's analysis and figures (Figs. 1-7), and
-# render the paper's Fig. 8 set (Teapot and Robot with F_B, F_KV, F_KUB, F_COMB) with heatmaps and metrics.
-# Output: out/analyze/ (tables, CSV, JSON, figures/) and out/fig8/ (images, contact sheets, heatmaps, metrics).
+# render the paper's Fig. 8 set (Teapot and Robot with F_B, F_KV, F_KUB, F_COMB) with heatmaps and metrics, then
+# fcomb's own and the surveyed physically based models beside F_COMB and exact Blinn-Phong on the Teapot.
+# Output: out/analyze/ (tables, CSV, JSON, figures/), out/fig8/ and out/beyond/ (images, contact sheets, heatmaps,
+# metrics).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 echo "main job: building" >&2
 cmake --preset default >/dev/null
 cmake --build --preset default
-echo "main job: [1/4] the paper's error analysis" >&2
+echo "main job: [1/5] the paper's error analysis" >&2
 build/fcomb analyze --out out/analyze
-echo "main job: [2/4] Figs. 1-7" >&2
+echo "main job: [2/5] Figs. 1-7" >&2
 .venv/bin/python tools/plot_figures.py out/analyze
 for scene in teapot robot; do
-  echo "main job: [$([ $scene = teapot ] && echo 3 || echo 4)/4] Fig. 8, $scene" >&2
+  echo "main job: [$([ $scene = teapot ] && echo 3 || echo 4)/5] Fig. 8, $scene" >&2
   build/fcomb compare "assets/$scene.gltf" --out out/fig8 --models blinn_phong,f_kv,f_kub,f_comb
 done
-echo "main job: done: out/analyze/ (figures in out/analyze/figures/), out/fig8/" >&2
+echo "main job: [5/5] beyond the paper: minimax F_COMB, spherical Gaussian, Cook-Torrance, Löw ABC on the Teapot" >&2
+build/fcomb compare assets/teapot.gltf --out out/beyond \
+  --models blinn_phong,f_comb,f_comb_minimax,spherical_gaussian,cook_torrance,low_abc
+echo "main job: done: out/analyze/ (figures in out/analyze/figures/), out/fig8/, out/beyond/" >&2
