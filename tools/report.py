@@ -33,7 +33,10 @@ LABEL = {
     "f_comb_both": "F_COMB (both sides)", "f_comb_both_u": "F_COMB (both sides, u)", "f_comb_fit": "F_COMB (fits in shader)", "f_comb_minimax": "F_COMB minimax (fcomb)",
     "f_pieces": "F_PIECES (fcomb)", "f_pieces_indexed": "F_PIECES (indexed load)", "f_kv_f16": "F_KV fp16",
     "f_kub_f16": "F_KUB fp16", "f_kub2_f16": "F_KUB2 fp16", "f_comb_f16": "F_COMB fp16",
+    "cook_torrance": "Cook-Torrance (Beckmann)", "low_abc": "Löw ABC",
 }
+# Benchmarked beside the lobes but not approximations of cos^n: no conformance error, a cost row of their own.
+PHYSICALLY_BASED = ("cook_torrance", "low_abc")
 
 
 class InputError(Exception):
@@ -231,6 +234,19 @@ def markdown(rows, fronts, conform, bench, analyze):
             lines.append(f"| {LABEL.get(r['name'], r['name'])} | {r['ratio_to_pow']:.3f} | "
                          f"{r['ratio_iqr'][0]:.3f}-{r['ratio_iqr'][1]:.3f} | {fmt(r['ratio_to_pow_divergent'])} | "
                          f"{b['max_abs']:.4g} | {100 * b['max_rel_epicenter']:.2f} % | {b['rms']:.4g} |")
+        lines.append("")
+    pbr = [k for k in t["kernels"] if k["name"] in PHYSICALLY_BASED]
+    if pbr:
+        lines += ["## The paper's physically based survey models (cost only)", "",
+                  "Cook-Torrance and Löw's ABC are whole BRDFs of four cosines, not approximations of cos^n, so they have "
+                  "no error against it and stay off the Pareto plots. Their kernels take N.H = c and N.L, N.V, V.H as c "
+                  "times runtime factors (0.97, 0.95, 0.99; three multiplies, included), with parameters from fcomb's "
+                  "shininess mapping at this n (README \"Beyond the paper\"). The lobe rows above cost one cosine; "
+                  "a real shader pays about three dot products more for these.", "",
+                  "| model | time / pow (coherent) | IQR |", "|---|---|---|"]
+        for k in pbr:
+            q = k["ratio_to_pow"]
+            lines.append(f"| {LABEL.get(k['name'], k['name'])} | {q['median']:.3f} | {q['p25']:.3f}-{q['p75']:.3f} |")
         lines.append("")
     lines += ["## Scaling", "", "![compute scaling](scaling_compute.png)", ""]
     if bench.get("render_scaling"):

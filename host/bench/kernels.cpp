@@ -1,6 +1,10 @@
 #include "bench/kernels.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "gpu/lobe_params.hpp"
+#include "models/roughness_mapping.hpp"
 
 namespace fcomb::bench {
 namespace {
@@ -28,6 +32,10 @@ std::vector<Kernel> all_kernels(bool with_fp16) {
       {"f_comb_minimax", glsl_model_id(Model::f_comb_minimax), false, Model::f_comb_minimax, "fcomb's minimax fit, F_COMB's code"},
       {"f_pieces", kPieces, false, Model::f_kub, "k cubic pieces (1e-3), block in registers, coefficients by selects", true},
       {"f_pieces_indexed", kPiecesIndexed, false, Model::f_kub, "k cubic pieces (1e-3), coeff[i] loaded from the buffer per evaluation", true},
+      {"cook_torrance", gpu::kGlslModelCookTorrance, false, Model::blinn_phong,
+       "physically based: Beckmann D, Schlick F, Cook-Torrance G, from 4 cosines (3 of them c times a factor)", false, true},
+      {"low_abc", gpu::kGlslModelLowAbc, false, Model::blinn_phong,
+       "physically based: Löw ABC S, Schlick F, Cook-Torrance G, from 4 cosines (3 of them c times a factor)", false, true},
   };
   if (with_fp16) {
     for (Model m : {Model::f_kv, Model::f_kub, Model::f_kub2, Model::f_comb}) {
@@ -35,6 +43,47 @@ std::vector<Kernel> all_kernels(bool with_fp16) {
     }
   }
   return k;
+}
+
+gpu::LobeParams brdf_bench_block(int model_id, double n) {
+  gpu::LobeParams b{};
+  b.shape[0] = static_cast<float>(n);
+  for (int i = 0; i < 3; ++i) b.epicenter[i] = kBrdfBenchFactors[i];
+  if (model_id == gpu::kGlslModelCookTorrance) {
+    const CookTorranceParams p = cook_torrance_from_shininess(n);
+    b.cubic[0] = static_cast<float>(p.alpha2);
+    b.cubic[1] = static_cast<float>(p.f0);
+  } else if (model_id == gpu::kGlslModelLowAbc) {
+    const AbcParams p = low_abc_from_shininess(n);
+    b.cubic[0] = static_cast<float>(p.a);
+    b.cubic[1] = static_cast<float>(p.b);
+    b.cubic[2] = static_cast<float>(p.c);
+    b.cubic[3] = static_cast<float>(p.f0);
+  } else {
+    throw std::invalid_argument("brdf_bench_block: model id " + std::to_string(model_id) + " is not a BRDF");
+  }
+  return b;
+}
+
+double brdf_bench_reference(int model_id, float c, const gpu::LobeParams& b) {
+  // The shader's cosines are float products; round them the same way.
+  const BrdfCosines k{static_cast<float>(c * b.epicenter[0]), static_cast<float>(c * b.epicenter[1]), c,
+                      static_cast<float>(c * b.epicenter[2])};
+  if (model_id == gpu::kGlslModelCookTorrance) {
+    CookTorranceParams p;
+    p.alpha2 = b.cubic[0];
+    p.f0 = b.cubic[1];
+    return cook_torrance(k, p);
+  }
+  if (model_id == gpu::kGlslModelLowAbc) {
+    AbcParams p;
+    p.a = b.cubic[0];
+    p.b = b.cubic[1];
+    p.c = b.cubic[2];
+    p.f0 = b.cubic[3];
+    return low_abc(k, p);
+  }
+  throw std::invalid_argument("brdf_bench_reference: model id " + std::to_string(model_id) + " is not a BRDF");
 }
 
 std::optional<Kernel> find_kernel(const std::string& name) {

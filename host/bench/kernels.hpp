@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gpu/lobe_params.hpp"
 #include "models/model.hpp"
 
 namespace fcomb::bench {
@@ -16,7 +17,19 @@ struct Kernel {
   Model coefficients;   // whose host coefficients the kernel reads (any, for models that take only n)
   std::string note;     // what the row means
   bool pieces = false;  // F_PIECES: reads an FcombPieces block (throughput_pieces.comp) fitted at 1e-3
+  bool brdf = false;    // Cook-Torrance / Löw ABC: a BRDF of four cosines (brdf_bench_block), not a lobe of c
 };
+
+// The factors that make the BRDF kernels' N.L, N.V, V.H from c (shaders/bench/bench_models.glsl): N.H = c,
+// N.L = 0.97 c, N.V = 0.95 c, V.H = 0.99 c — a configuration near the mirror one, where the highlight is.
+inline constexpr float kBrdfBenchFactors[3] = {0.97f, 0.95f, 0.99f};
+
+// The block a BRDF kernel reads at shininess n, on the renderer's mapping (roughness_mapping.hpp, F0 = 0.04):
+// cubic = (alpha^2, F0, 0, 0) for Cook-Torrance, (A, B, C, F0) for Löw ABC; epicenter.xyz = kBrdfBenchFactors;
+// shape.x = n. model_id is gpu::kGlslModelCookTorrance or kGlslModelLowAbc (std::invalid_argument otherwise).
+gpu::LobeParams brdf_bench_block(int model_id, double n);
+// What that kernel computes for one c, in double from the block's float values (the smoke test's reference).
+double brdf_bench_reference(int model_id, float c, const gpu::LobeParams& block);
 
 // "empty" first (the loop-overhead baseline), then "blinn_phong" (the reference for ratios), then the rest.
 // Phong is the same function as Blinn-Phong on another cosine, so it is not benchmarked separately.

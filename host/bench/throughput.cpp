@@ -16,6 +16,7 @@
 #include "gpu/lobe_params.hpp"
 #include "gpu/pieces_params.hpp"
 #include "models/f_pieces.hpp"
+#include "models/roughness_mapping.hpp"
 
 namespace fcomb::bench {
 namespace {
@@ -69,7 +70,8 @@ ThroughputResult measure_throughput(const vk::Device& device, const ThroughputOp
       p.lobe = std::make_unique<vk::Buffer>(vk::Buffer::device_local(device, sizeof(block), usage));
       p.lobe->upload(device, std::vector<gpu::PiecesParams>{block});
     } else {
-      const gpu::LobeParams lobe = gpu::lobe_params(ModelInstance(k.coefficients, o.shininess));
+      const gpu::LobeParams lobe = k.brdf ? brdf_bench_block(k.model_id, o.shininess)
+                                          : gpu::lobe_params(ModelInstance(k.coefficients, o.shininess));
       p.lobe = std::make_unique<vk::Buffer>(vk::Buffer::device_local(device, sizeof(lobe), usage));
       p.lobe->upload(device, std::vector<gpu::LobeParams>{lobe});
     }

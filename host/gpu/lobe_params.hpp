@@ -28,5 +28,9 @@ LobeParams lobe_params(const ModelInstance& m);
 // fits variant (8, no Model of its own) and the minimax F_COMB (9).
 inline constexpr int kGlslModelFcombFit = 8;
 inline int glsl_model_id(Model m) { return m == Model::f_comb_minimax ? 9 : static_cast<int>(m); }
+// The physically based BRDFs (#define FCOMB_MODEL_COOK_TORRANCE / _LOW_ABC in shaders/include/fcomb/
+// cook_torrance.glsl, low_abc.glsl): no Model of their own, their parameters are not a lobe's.
+inline constexpr int kGlslModelCookTorrance = 20;
+inline constexpr int kGlslModelLowAbc = 21;
 
 }  // namespace fcomb::gpu

@@ -67,10 +67,9 @@ CoefficientSet make_coefficients(const ShadingModel& model, double n, CoeffSourc
 // fcomb::cook_torrance and fcomb::low_abc with brdf_params).
 ModelInstance reference_instance(const CoefficientSet& set);
 
-// The renderer's ids of the physically based models (#define FCOMB_MODEL_COOK_TORRANCE / _LOW_ABC in
-// shaders/include/fcomb/cook_torrance.glsl, low_abc.glsl).
-inline constexpr int kGlslModelCookTorrance = 20;
-inline constexpr int kGlslModelLowAbc = 21;
+// The GLSL ids of the physically based models (gpu/lobe_params.hpp).
+using gpu::kGlslModelCookTorrance;
+using gpu::kGlslModelLowAbc;
 // F0 the renderer uses (the glTF materials carry none).
 inline constexpr double kRenderF0 = 0.04;
 

@@ -8,7 +8,7 @@ fcomb_add_spirv(fcomb_bench_kernels_spirv FCOMB_BENCH_SPV
 )
 
 # Op counts: the model is a compile-time constant and glslc -O folds everything else away.
-set(FCOMB_OPCOUNT_MODELS 0 1 2 3 4 5 6 7 8 9 100 101 102 103 110 111 CACHE INTERNAL "model ids with op-count kernels")
+set(FCOMB_OPCOUNT_MODELS 0 1 2 3 4 5 6 7 8 9 20 21 100 101 102 103 110 111 CACHE INTERNAL "model ids with op-count kernels")
 foreach(id IN LISTS FCOMB_OPCOUNT_MODELS)
   set(spv ${CMAKE_CURRENT_BINARY_DIR}/spirv/opcount_${id}.spv)
   add_custom_command(

@@ -44,7 +44,11 @@ TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
     const ModelInstance model = k.kernel.name == "f_comb_fit" ? ModelInstance(Model::f_comb, 80.0, CoeffSource::paper_fit)
                                                               : ModelInstance(k.kernel.coefficients, 80.0);
     const CubicPieces pieces = fit_cubic_pieces(80.0, 1e-3);
-    auto ref = [&](double c) { return k.kernel.pieces ? cubic_pieces(c, pieces) : model(c); };
+    const gpu::LobeParams brdf_block = k.kernel.brdf ? brdf_bench_block(k.kernel.model_id, 80.0) : gpu::LobeParams{};
+    auto ref = [&](float c) {
+      if (k.kernel.brdf) return brdf_bench_reference(k.kernel.model_id, c, brdf_block);
+      return k.kernel.pieces ? cubic_pieces(c, pieces) : model(c);
+    };
     double expected = 0.0;
     // Four chains per invocation, offset by quarter steps (shaders/bench/throughput.comp), one pass of 4.
     for (float c0 : cosines) {
@@ -56,6 +60,26 @@ TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
   const std::string table = throughput_table(r);
   EXPECT_NE(table.find("| f_comb_branch |"), std::string::npos);
   EXPECT_NE(table.find("| f_pieces |"), std::string::npos);
+  EXPECT_NE(table.find("| cook_torrance |"), std::string::npos);
+  EXPECT_NE(table.find("| low_abc |"), std::string::npos);
+}
+
+TEST(BenchBrdf, BlocksCarryTheRendererMappingAndRejectLobeIds) {
+  const gpu::LobeParams ct = brdf_bench_block(gpu::kGlslModelCookTorrance, 80.0);
+  EXPECT_FLOAT_EQ(ct.cubic[0], static_cast<float>(2.0 / 82.0));  // Beckmann alpha^2 = 2 / (n + 2)
+  EXPECT_FLOAT_EQ(ct.cubic[1], 0.04f);
+  const gpu::LobeParams abc = brdf_bench_block(gpu::kGlslModelLowAbc, 80.0);
+  EXPECT_FLOAT_EQ(abc.cubic[2], 2.0f);  // C = 2
+  EXPECT_GT(abc.cubic[0], 0.0f);
+  EXPECT_GT(abc.cubic[1], 0.0f);
+  // At the mirror-like inputs the BRDF peaks at c = 1 and falls off with c, as the lobe it is mapped from.
+  for (const gpu::LobeParams* b : {&ct, &abc}) {
+    const int id = b == &ct ? gpu::kGlslModelCookTorrance : gpu::kGlslModelLowAbc;
+    EXPECT_GT(brdf_bench_reference(id, 1.0f, *b), brdf_bench_reference(id, 0.99f, *b)) << id;
+    EXPECT_GT(brdf_bench_reference(id, 0.99f, *b), brdf_bench_reference(id, 0.95f, *b)) << id;
+  }
+  EXPECT_THROW(brdf_bench_block(gpu::glsl_model_id(Model::f_comb), 80.0), std::invalid_argument);
+  EXPECT_THROW(brdf_bench_reference(0, 1.0f, ct), std::invalid_argument);
 }
 
 TEST(BenchOps, CountsComeFromTheSpirv) {
