@@ -23,6 +23,7 @@ add_subdirectory(host)
 add_subdirectory(shaders)
 add_subdirectory(shaders/bench)
 add_subdirectory(host/bench)
+add_subdirectory(host/view)
 
 if(FCOMB_BUILD_TESTS)
   enable_testing()

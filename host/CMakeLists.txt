@@ -58,6 +58,8 @@ foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
     set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${dirs}")
   endif()
 endforeach()
+# Global, so tests (tests/view's image diff) link this corrected target instead of finding a broken one again.
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES IMPORTED_GLOBAL TRUE)
 find_package(glm CONFIG REQUIRED)
 add_library(fcomb_render STATIC
   render/scene_loader.cpp

@@ -55,6 +55,9 @@ add_subdirectory(package)
 add_subdirectory(translate)
 add_subdirectory(brdf)
 
+# The live viewer (fcomb view) under Xvfb.
+add_subdirectory(view)
+
 # libFuzzer target (tools/fuzz.sh configures build-fuzz/ with clang and -DFCOMB_BUILD_FUZZERS=ON).
 option(FCOMB_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(FCOMB_BUILD_FUZZERS)

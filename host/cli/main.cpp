@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   add(add_bench_command);
   add(add_report_command);
   add(add_export_brdf_command);
+  add(add_view_command);
 
   try {
     app.parse(argc, argv);

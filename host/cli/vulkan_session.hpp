@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fcomb/vk/device.hpp"
 #include "fcomb/vk/instance.hpp"
@@ -22,7 +23,13 @@ struct VulkanSession {
   std::size_t validation_messages() const { return instance->message_count(); }
 };
 
+// Extensions beyond what every command needs: the viewer's window-system and swapchain extensions.
+struct SessionExtensions {
+  std::vector<std::string> instance;
+  std::vector<std::string> device;
+};
+
 // float16 is enabled when the device supports it (the f16 variants are skipped, and said so, otherwise).
-VulkanSession open_session(const std::string& selector, bool validation);
+VulkanSession open_session(const std::string& selector, bool validation, const SessionExtensions& extensions = {});
 
 }  // namespace fcomb::cli

@@ -15,7 +15,10 @@ add_library(fcomb_vk STATIC
   src/pipeline.cpp
   src/queries.cpp
   src/render_pass.cpp
+  src/semaphore.cpp
   src/shader.cpp
+  src/surface.cpp
+  src/swapchain.cpp
 )
 add_library(fcomb::vk ALIAS fcomb_vk)
 target_include_directories(fcomb_vk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

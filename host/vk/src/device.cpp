@@ -157,6 +157,14 @@ Device::Device(const Instance& instance, const DeviceOptions& options)
         if (a.host_reset_extension) extensions.push_back(a.host_reset_extension);
     }
 
+    for (const std::string& name : options.extensions) {
+        if (!has_device_extension(info_.handle, name.c_str())) {
+            throw Error("device '" + info_.name + "' does not support extension " + name,
+                        VK_ERROR_EXTENSION_NOT_PRESENT);
+        }
+        extensions.push_back(name.c_str());
+    }
+
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queue_info{};
     queue_info.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;

@@ -125,6 +125,22 @@ void image(VkCommandBuffer cb, const Image& image, VkImageLayout old_layout, VkI
     vkCmdPipelineBarrier(cb, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 
+void color_image(VkCommandBuffer cb, VkImage image, VkImageLayout old_layout, VkImageLayout new_layout,
+                 VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
+                 VkAccessFlags dst_access) {
+    VkImageMemoryBarrier b{};
+    b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
+    b.srcAccessMask = src_access;
+    b.dstAccessMask = dst_access;
+    b.oldLayout = old_layout;
+    b.newLayout = new_layout;
+    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(cb, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
 }  // namespace barrier
 
 void copy_image_to_buffer(VkCommandBuffer cb, const Image& image, VkImageLayout layout, const Buffer& buffer) {
@@ -144,6 +160,44 @@ void copy_image_to_buffer(VkCommandBuffer cb, const Image& image, VkImageLayout 
     region.imageOffset = {0, 0, 0};
     region.imageExtent = {d.width, d.height, 1};
     vkCmdCopyImageToBuffer(cb, image.handle(), layout, buffer.handle(), 1, &region);
+    barrier::transfer_to_host(cb);
+}
+
+namespace {
+
+VkBufferImageCopy whole_color_image(VkExtent2D extent) {
+    VkBufferImageCopy region{};
+    region.bufferOffset = 0;
+    region.bufferRowLength = 0;  // tightly packed
+    region.bufferImageHeight = 0;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageOffset = {0, 0, 0};
+    region.imageExtent = {extent.width, extent.height, 1};
+    return region;
+}
+
+void check_copy_buffer(const Buffer& buffer, VkExtent2D extent, uint32_t texel_bytes, VkBufferUsageFlags usage,
+                       const char* what) {
+    const VkDeviceSize bytes = VkDeviceSize{extent.width} * extent.height * texel_bytes;
+    if (buffer.size() < bytes || !(buffer.usage() & usage)) {
+        throw Error(std::string(what) + ": buffer needs the transfer usage and " + std::to_string(bytes) + " bytes");
+    }
+}
+
+}  // namespace
+
+void copy_buffer_to_color_image(VkCommandBuffer cb, const Buffer& buffer, VkImage image, VkExtent2D extent,
+                                uint32_t texel_bytes) {
+    check_copy_buffer(buffer, extent, texel_bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "copy_buffer_to_color_image");
+    const VkBufferImageCopy region = whole_color_image(extent);
+    vkCmdCopyBufferToImage(cb, buffer.handle(), image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+}
+
+void copy_color_image_to_buffer(VkCommandBuffer cb, VkImage image, VkExtent2D extent, uint32_t texel_bytes,
+                                VkImageLayout layout, const Buffer& buffer) {
+    check_copy_buffer(buffer, extent, texel_bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, "copy_color_image_to_buffer");
+    const VkBufferImageCopy region = whole_color_image(extent);
+    vkCmdCopyImageToBuffer(cb, image, layout, buffer.handle(), 1, &region);
     barrier::transfer_to_host(cb);
 }
 

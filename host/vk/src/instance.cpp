@@ -179,6 +179,20 @@ Instance::Instance(const InstanceOptions& options)
         }
     }
 
+    if (!options.extensions.empty()) {
+        const auto loader_exts = instance_extensions(nullptr);
+        for (const std::string& name : options.extensions) {
+            if (!has_extension(loader_exts, name.c_str())) {
+                throw Error("Instance: instance extension " + name + " is not available",
+                            VK_ERROR_EXTENSION_NOT_PRESENT);
+            }
+            if (std::none_of(extensions.begin(), extensions.end(),
+                             [&](const char* e) { return name == e; })) {
+                extensions.push_back(name.c_str());
+            }
+        }
+    }
+
     VkApplicationInfo app{};
     app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
     app.pApplicationName = options.application_name;

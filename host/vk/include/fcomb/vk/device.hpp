@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace fcomb::vk {
 
@@ -22,6 +23,8 @@ struct DeviceFeatures {
 struct DeviceOptions {
     std::string selector;  // see select_device(); empty = first conformant device
     DeviceFeatures features;
+    // Further device extensions (the viewer: VK_KHR_swapchain); throws Error naming one the device lacks.
+    std::vector<std::string> extensions;
 };
 
 // Which of DeviceFeatures the physical device supports (the same query Device uses before enabling).

@@ -57,11 +57,23 @@ namespace barrier {
 void image(VkCommandBuffer cb, const Image& image, VkImageLayout old_layout, VkImageLayout new_layout,
            VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
            VkAccessFlags dst_access);
+// The same for a colour image the layer does not own (a swapchain image): one mip level, one layer.
+void color_image(VkCommandBuffer cb, VkImage image, VkImageLayout old_layout, VkImageLayout new_layout,
+                 VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
+                 VkAccessFlags dst_access);
 }  // namespace barrier
 
 // Records a tightly packed copy (row pitch = width * texel size, whatever the driver's image layout) of a
 // single-sample colour image in `layout` (TRANSFER_SRC_OPTIMAL or GENERAL) into `buffer` at offset 0, followed by
 // the transfer -> host barrier. The buffer needs TRANSFER_DST usage and width*height*texel_size bytes.
 void copy_image_to_buffer(VkCommandBuffer cb, const Image& image, VkImageLayout layout, const Buffer& buffer);
+
+// For colour images the layer does not own (swapchain images), tightly packed at offset 0, `texel_bytes` per texel:
+// buffer -> image in TRANSFER_DST_OPTIMAL, and image in `layout` -> buffer followed by the transfer -> host barrier.
+// The buffer needs TRANSFER_SRC / TRANSFER_DST usage and width*height*texel_bytes bytes (Error otherwise).
+void copy_buffer_to_color_image(VkCommandBuffer cb, const Buffer& buffer, VkImage image, VkExtent2D extent,
+                                uint32_t texel_bytes);
+void copy_color_image_to_buffer(VkCommandBuffer cb, VkImage image, VkExtent2D extent, uint32_t texel_bytes,
+                                VkImageLayout layout, const Buffer& buffer);
 
 }  // namespace fcomb::vk

@@ -1,4 +1,5 @@
-// VkInstance without WSI, with optional Khronos validation and a debug-utils message log.
+// VkInstance with optional Khronos validation and a debug-utils message log; WSI (surface) extensions only when the
+// caller names them, so headless commands never load a window system.
 // Tests read the log to assert that a run produced zero validation warnings or errors.
 #pragma once
 
@@ -22,6 +23,9 @@ struct InstanceOptions {
     bool synchronization_validation = false;
     // Echo counted messages to stderr: an application messenger silences the layer's own printing.
     bool print_messages = true;
+    // Further instance extensions the caller needs (the viewer: what glfwGetRequiredInstanceExtensions lists).
+    // Throws Error naming the first one the loader does not offer.
+    std::vector<std::string> extensions;
 };
 
 struct ValidationMessage {

@@ -1,0 +1,46 @@
+#include "fcomb/vk/surface.hpp"
+
+#include "fcomb/vk/error.hpp"
+
+namespace fcomb::vk {
+
+Surface::Surface(const Instance& instance, VkSurfaceKHR surface) noexcept
+    : surface_(surface, SurfaceDestroy{instance.handle()}) {}
+
+bool Surface::supported_by(const Device& device) const {
+    VkBool32 supported = VK_FALSE;
+    check(vkGetPhysicalDeviceSurfaceSupportKHR(device.physical_device(), device.queue_family(), handle(), &supported),
+          "vkGetPhysicalDeviceSurfaceSupportKHR");
+    return supported == VK_TRUE;
+}
+
+VkSurfaceCapabilitiesKHR Surface::capabilities(const Device& device) const {
+    VkSurfaceCapabilitiesKHR caps{};
+    check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(device.physical_device(), handle(), &caps),
+          "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
+    return caps;
+}
+
+std::vector<VkSurfaceFormatKHR> Surface::formats(const Device& device) const {
+    uint32_t count = 0;
+    check(vkGetPhysicalDeviceSurfaceFormatsKHR(device.physical_device(), handle(), &count, nullptr),
+          "vkGetPhysicalDeviceSurfaceFormatsKHR");
+    std::vector<VkSurfaceFormatKHR> out(count);
+    check(vkGetPhysicalDeviceSurfaceFormatsKHR(device.physical_device(), handle(), &count, out.data()),
+          "vkGetPhysicalDeviceSurfaceFormatsKHR");
+    out.resize(count);
+    return out;
+}
+
+std::vector<VkPresentModeKHR> Surface::present_modes(const Device& device) const {
+    uint32_t count = 0;
+    check(vkGetPhysicalDeviceSurfacePresentModesKHR(device.physical_device(), handle(), &count, nullptr),
+          "vkGetPhysicalDeviceSurfacePresentModesKHR");
+    std::vector<VkPresentModeKHR> out(count);
+    check(vkGetPhysicalDeviceSurfacePresentModesKHR(device.physical_device(), handle(), &count, out.data()),
+          "vkGetPhysicalDeviceSurfacePresentModesKHR");
+    out.resize(count);
+    return out;
+}
+
+}  // namespace fcomb::vk

@@ -1,0 +1,152 @@
+#!/usr/bin/env bash
+# fcomb view end to end under Xvfb, on lavapipe with --validation (any validation message fails the viewer: exit 1):
+#   1. --screenshot (the presented image read back from the swapchain) equals `fcomb render`'s PNG of the same scene,
+#      options and size, with and without the overlay (outside its band);
+#   2. a real screenshot of the window taken from the X server (xwd -id) equals the same PNG outside the overlay band;
+#   3. real X input (xdotool): Right switches the model (window title, log and image follow, and the window then
+#      equals `fcomb render --model <that model>`), Up multiplies n by 1.25 (equals `render --shininess 100`), a mouse
+#      drag orbits (the image changes), Q quits with exit 0;
+#   4. no display, bad options: exit 2 with one line `fcomb: error: ...`.
+# Tolerance: 0 8-bit codes. The viewer encodes the renderer's float image with the PNG writer's own to_srgb8 and the
+# bytes then only move (staging copy, swapchain image, X PutImage into a 24-bit TrueColor visual): nothing rounds.
+# xvfb-run, xwd and xdotool missing is a failure, not a skip: tools/setup.sh installs them.
+set -u
+fcomb=$1
+image_diff=$2
+scene=$3
+for tool in xvfb-run xwd xdotool; do
+  command -v "$tool" >/dev/null || { echo "FAIL: $tool is not installed (tools/setup.sh installs it)"; exit 1; }
+done
+if [ -z "${FCOMB_VIEW_UNDER_XVFB:-}" ]; then
+  # A private server on a free display, 24-bit TrueColor (xvfb-run's default screen is 8-bit).
+  exec xvfb-run -a -s "-screen 0 1280x1024x24 -nolisten tcp" env FCOMB_VIEW_UNDER_XVFB=1 "$0" "$@"
+fi
+
+tmp=$(mktemp -d)
+viewer_pid=
+cleanup() {
+  [ -n "$viewer_pid" ] && kill "$viewer_pid" 2>/dev/null
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+failures=0
+passes=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { passes=$((passes + 1)); }
+band=40   # view/overlay.hpp kOverlayBandHeight
+W=320
+H=240
+common=(--width $W --height $H --shininess 80 --validation)
+
+expect() {  # expect CODE DESCRIPTION -- ARGS...
+  local want=$1 what=$2
+  shift 3
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    fail "$what: exit $got, want $want"; cat "$tmp/err"; return 1
+  fi
+  if [ "$want" -eq 2 ] && { [ "$(wc -l <"$tmp/err")" -ne 1 ] || ! grep -q '^fcomb: error: ' "$tmp/err"; }; then
+    fail "$what: want a one-line 'fcomb: error:', got:"; cat "$tmp/err"; return 1
+  fi
+  pass
+}
+
+same() {  # same A B ROWS_EXCLUDED DESCRIPTION
+  if "$image_diff" "$1" "$2" --exclude-top "$3" --max-diff 0; then pass; else fail "$4"; fi
+}
+
+# --- 1. swapchain read-back against the offscreen render -------------------------------------------------------
+expect 0 "render reference" -- "$fcomb" render "$scene" --out "$tmp/ref.png" "${common[@]}"
+expect 0 "view --frames 3 --no-overlay --screenshot" -- "$fcomb" view "$scene" "${common[@]}" --frames 3 \
+  --no-overlay --screenshot "$tmp/shot.png" --json "$tmp/view.json" && cat "$tmp/err"
+same "$tmp/shot.png" "$tmp/ref.png" 0 "swapchain read-back (no overlay) differs from fcomb render"
+python3 -c "
+import json
+j = json.load(open('$tmp/view.json'))
+assert j['frames'] == 3 and j['extent'] == [$W, $H], j
+assert j['validation_messages'] == 0 and j['model'] == 'f_comb' and j['shininess'] == 'n 80', j
+assert j['timings_ms']['mean_frame'] > 0, j
+" && pass || fail "view --json"
+expect 0 "view with overlay" -- "$fcomb" view "$scene" "${common[@]}" --frames 2 --screenshot "$tmp/shot_overlay.png"
+same "$tmp/shot_overlay.png" "$tmp/ref.png" $band "read-back with overlay differs outside the overlay band"
+if "$image_diff" "$tmp/shot_overlay.png" "$tmp/ref.png" --expect-different >/dev/null; then pass; else
+  fail "the overlay drew nothing"; fi
+
+# --- 2./3. the live window: X server screenshots and real input ----------------------------------------------------
+wait_frames() {  # wait_frames N: until the viewer logged N presented frames (60 s)
+  for _ in $(seq 600); do
+    [ "$(grep -c 'presented' "$tmp/live.err")" -ge "$1" ] && return 0
+    kill -0 "$viewer_pid" 2>/dev/null || { echo "viewer exited:"; cat "$tmp/live.err"; return 1; }
+    sleep 0.1
+  done
+  echo "timed out waiting for frame $1:"; cat "$tmp/live.err"; return 1
+}
+grab() {  # grab OUT.xwd REFERENCE.png DESCRIPTION: the window from the X server equals the reference (retried
+  # briefly: the server may not have drawn the last PutImage the instant present returned)
+  for _ in 1 2 3 4 5 6 7 8 9 10; do
+    xwd -silent -id "$wid" >"$1" || break
+    "$image_diff" "$1" "$2" --exclude-top $band --max-diff 0 >"$tmp/diff.txt" && { cat "$tmp/diff.txt"; pass; return; }
+    sleep 0.3
+  done
+  cat "$tmp/diff.txt"; fail "$3"
+}
+
+"$fcomb" view "$scene" "${common[@]}" --verbose 2>"$tmp/live.err" &
+viewer_pid=$!
+if wait_frames 1; then
+  wid=$(xdotool search --sync --name '^fcomb view - ' | head -n 1)
+  geometry=$(xwininfo -id "$wid" | awk '/Width:/ {w=$2} /Height:/ {h=$2} END {print w "x" h}')
+  [ "$geometry" = "${W}x${H}" ] && pass || fail "window is $geometry, want ${W}x${H}"
+  grab "$tmp/a.xwd" "$tmp/ref.png" "X screenshot of the window differs from fcomb render"
+
+  xdotool key --window "$wid" Right
+  wait_frames 2 || fail "no frame after Right"
+  model=$(grep 'frame 2 presented' "$tmp/live.err" | sed -E 's/.*presented: ([a-z0-9_+]+), .*/\1/')
+  title=$(xdotool getwindowname "$wid")
+  case "$title" in *" - $model - n 80"*) pass ;; *) fail "title '$title' does not name model '$model'" ;; esac
+  [ -n "$model" ] && [ "$model" != f_comb ] && pass || fail "Right did not switch the model ('$model')"
+  expect 0 "render reference for $model" -- "$fcomb" render "$scene" --out "$tmp/ref_model.png" "${common[@]}" \
+    --model "$model"
+  grab "$tmp/b.xwd" "$tmp/ref_model.png" "window after Right differs from fcomb render --model $model"
+  if "$image_diff" "$tmp/b.xwd" "$tmp/a.xwd" --exclude-top $band --expect-different; then pass; else
+    fail "the image did not change with the model"; fi
+
+  xdotool key --window "$wid" Up
+  wait_frames 3 || fail "no frame after Up"
+  grep 'frame 3 presented' "$tmp/live.err" | grep -q ", n 100, " && pass || fail "Up did not make n 100"
+  expect 0 "render reference for n 100" -- "$fcomb" render "$scene" --out "$tmp/ref_n.png" \
+    --width $W --height $H --validation --model "$model" --shininess 100
+  grab "$tmp/c.xwd" "$tmp/ref_n.png" "window after Up differs from fcomb render --shininess 100"
+
+  xdotool mousemove --window "$wid" 160 150 mousedown 1 mousemove --window "$wid" 220 130 mouseup 1
+  wait_frames 4 || fail "no frame after a drag"
+  sleep 0.5
+  xwd -silent -id "$wid" >"$tmp/d.xwd"
+  if "$image_diff" "$tmp/d.xwd" "$tmp/c.xwd" --exclude-top $band --expect-different; then pass; else
+    fail "dragging did not orbit"; fi
+
+  xdotool key --window "$wid" q
+  wait "$viewer_pid"
+  rc=$?
+  viewer_pid=
+  [ "$rc" -eq 0 ] && pass || { fail "viewer exit $rc after Q"; cat "$tmp/live.err"; }
+  tail -n 1 "$tmp/live.err"
+else
+  fail "the live viewer presented no frame"
+fi
+
+# --- 4. bad environment and bad options ----------------------------------------------------------------------------
+expect 2 "no display" -- env -u DISPLAY -u WAYLAND_DISPLAY "$fcomb" view "$scene" --frames 1
+expect 2 "unknown model" -- "$fcomb" view "$scene" --frames 1 --model nope
+expect 2 "screenshot not png" -- "$fcomb" view "$scene" --frames 1 --screenshot "$tmp/x.exr"
+expect 2 "missing scene" -- "$fcomb" view "$tmp/missing.gltf" --frames 1
+expect 2 "bad frames" -- "$fcomb" view "$scene" --frames abc
+expect 2 "zero width" -- "$fcomb" view "$scene" --frames 1 --width 0
+expect 2 "bad shininess" -- "$fcomb" view "$scene" --frames 1 --shininess 0
+expect 0 "help" -- "$fcomb" view --help
+grep -q 'Up / Down' "$tmp/out" && pass || fail "--help lacks the key list"
+[ -e "$tmp/x.exr" ] && fail "a refused screenshot was written"
+
+echo "view: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]
