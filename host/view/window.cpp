@@ -93,8 +93,9 @@ Window::Window(uint32_t width, uint32_t height, const std::string& title) : stat
     glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int /*mods*/) {
         if (button != GLFW_MOUSE_BUTTON_LEFT) return;
         auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
+        // The drag starts at the last reported cursor position, not glfwGetCursorPos: that asks the server for the
+        // pointer's position now, which is already past motion events still queued (fast or synthetic input).
         s->dragging = action == GLFW_PRESS;
-        glfwGetCursorPos(w, &s->last_x, &s->last_y);
     });
     glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
         auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));

@@ -126,7 +126,7 @@ if wait_frames 1; then
   if "$image_diff" "$tmp/d.xwd" "$tmp/c.xwd" --exclude-top $band --expect-different; then pass; else
     fail "dragging did not orbit"; fi
 
-  xdotool key --window "$wid" q
+  xdotool key --window "$wid" q 2>/dev/null  # the window is gone before the key release: BadWindow
   wait "$viewer_pid"
   rc=$?
   viewer_pid=
