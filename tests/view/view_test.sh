@@ -4,8 +4,9 @@
 #      options and size, with and without the overlay (outside its band);
 #   2. a real screenshot of the window taken from the X server (xwd -id) equals the same PNG outside the overlay band;
 #   3. real X input (xdotool): Right switches the model (window title, log and image follow, and the window then
-#      equals `fcomb render --model <that model>`), Up multiplies n by 1.25 (equals `render --shininess 100`), a mouse
-#      drag orbits (the image changes), Q quits with exit 0;
+#      equals `fcomb render --model <that model>`), Up multiplies n by 1.25 (equals `render --shininess 100`), a
+#      resize rebuilds the swapchain (equals `render` at the new size), a mouse drag orbits (the image changes), R
+#      resets (equals `render` with the command line's options again), Q quits with exit 0;
 #   4. no display, bad options: exit 2 with one line `fcomb: error: ...`.
 # Tolerance: 0 8-bit codes. The viewer encodes the renderer's float image with the PNG writer's own to_srgb8 and the
 # bytes then only move (staging copy, swapchain image, X PutImage into a 24-bit TrueColor visual): nothing rounds.
@@ -74,14 +75,21 @@ if "$image_diff" "$tmp/shot_overlay.png" "$tmp/ref.png" --expect-different >/dev
   fail "the overlay drew nothing"; fi
 
 # --- 2./3. the live window: X server screenshots and real input ----------------------------------------------------
-wait_frames() {  # wait_frames N: until the viewer logged N presented frames (60 s)
+mark=0
+act() {  # act XDOTOOL-ARGS...: remember where the log is, then send the input
+  mark=$(wc -l <"$tmp/live.err")
+  xdotool "$@"
+}
+wait_frame() {  # wait_frame [PATTERN]: until a frame presented after the last act (and matching PATTERN) is logged
+  local pattern=${1:-}
   for _ in $(seq 600); do
-    [ "$(grep -c 'presented' "$tmp/live.err")" -ge "$1" ] && return 0
+    tail -n +$((mark + 1)) "$tmp/live.err" | grep 'presented' | grep -q -- "$pattern" && return 0
     kill -0 "$viewer_pid" 2>/dev/null || { echo "viewer exited:"; cat "$tmp/live.err"; return 1; }
     sleep 0.1
   done
-  echo "timed out waiting for frame $1:"; cat "$tmp/live.err"; return 1
+  echo "timed out waiting for a frame matching '$pattern':"; cat "$tmp/live.err"; return 1
 }
+last_frame() { tail -n +$((mark + 1)) "$tmp/live.err" | grep 'presented' | tail -n 1; }
 grab() {  # grab OUT.xwd REFERENCE.png DESCRIPTION: the window from the X server equals the reference (retried
   # briefly: the server may not have drawn the last PutImage the instant present returned)
   for _ in 1 2 3 4 5 6 7 8 9 10; do
@@ -94,15 +102,15 @@ grab() {  # grab OUT.xwd REFERENCE.png DESCRIPTION: the window from the X server
 
 "$fcomb" view "$scene" "${common[@]}" --verbose 2>"$tmp/live.err" &
 viewer_pid=$!
-if wait_frames 1; then
+if wait_frame; then
   wid=$(xdotool search --sync --name '^fcomb view - ' | head -n 1)
   geometry=$(xwininfo -id "$wid" | awk '/Width:/ {w=$2} /Height:/ {h=$2} END {print w "x" h}')
   [ "$geometry" = "${W}x${H}" ] && pass || fail "window is $geometry, want ${W}x${H}"
   grab "$tmp/a.xwd" "$tmp/ref.png" "X screenshot of the window differs from fcomb render"
 
-  xdotool key --window "$wid" Right
-  wait_frames 2 || fail "no frame after Right"
-  model=$(grep 'frame 2 presented' "$tmp/live.err" | sed -E 's/.*presented: ([a-z0-9_+]+), .*/\1/')
+  act key --window "$wid" Right
+  wait_frame || fail "no frame after Right"
+  model=$(last_frame | sed -E 's/.*presented: ([a-z0-9_+]+), .*/\1/')
   title=$(xdotool getwindowname "$wid")
   case "$title" in *" - $model - n 80"*) pass ;; *) fail "title '$title' does not name model '$model'" ;; esac
   [ -n "$model" ] && [ "$model" != f_comb ] && pass || fail "Right did not switch the model ('$model')"
@@ -112,19 +120,32 @@ if wait_frames 1; then
   if "$image_diff" "$tmp/b.xwd" "$tmp/a.xwd" --exclude-top $band --expect-different; then pass; else
     fail "the image did not change with the model"; fi
 
-  xdotool key --window "$wid" Up
-  wait_frames 3 || fail "no frame after Up"
-  grep 'frame 3 presented' "$tmp/live.err" | grep -q ", n 100, " && pass || fail "Up did not make n 100"
+  act key --window "$wid" Up
+  wait_frame ", n 100, " && pass || fail "Up did not make n 100"
   expect 0 "render reference for n 100" -- "$fcomb" render "$scene" --out "$tmp/ref_n.png" \
     --width $W --height $H --validation --model "$model" --shininess 100
   grab "$tmp/c.xwd" "$tmp/ref_n.png" "window after Up differs from fcomb render --shininess 100"
 
-  xdotool mousemove --window "$wid" 160 150 mousedown 1 mousemove --window "$wid" 220 130 mouseup 1
-  wait_frames 4 || fail "no frame after a drag"
+  # Resize: the swapchain and the renderer's targets are rebuilt, and the window equals `render` at the new size.
+  act windowsize "$wid" 400 300
+  wait_frame ", 400x300, " && pass || fail "no 400x300 frame after resize"
+  expect 0 "render reference at 400x300" -- "$fcomb" render "$scene" --out "$tmp/ref_big.png" \
+    --width 400 --height 300 --validation --model "$model" --shininess 100
+  grab "$tmp/c2.xwd" "$tmp/ref_big.png" "window after resize differs from fcomb render at 400x300"
+
+  act mousemove --window "$wid" 160 150 mousedown 1 mousemove --window "$wid" 220 130 mouseup 1
+  wait_frame || fail "no frame after a drag"
   sleep 0.5
   xwd -silent -id "$wid" >"$tmp/d.xwd"
-  if "$image_diff" "$tmp/d.xwd" "$tmp/c.xwd" --exclude-top $band --expect-different; then pass; else
+  if "$image_diff" "$tmp/d.xwd" "$tmp/c2.xwd" --exclude-top $band --expect-different; then pass; else
     fail "dragging did not orbit"; fi
+
+  # R: camera, model and n back to the command line's.
+  act key --window "$wid" r
+  wait_frame "presented: f_comb, n 80, " || fail "no f_comb n 80 frame after R"
+  expect 0 "render reference f_comb 400x300" -- "$fcomb" render "$scene" --out "$tmp/ref_reset.png" \
+    --width 400 --height 300 --validation --shininess 80
+  grab "$tmp/e.xwd" "$tmp/ref_reset.png" "window after R differs from fcomb render with the command line's options"
 
   xdotool key --window "$wid" q 2>/dev/null  # the window is gone before the key release: BadWindow
   wait "$viewer_pid"
