@@ -10,6 +10,7 @@
 #include "render/image_output.hpp"
 #include "render/render_targets.hpp"
 #include "render/renderer.hpp"
+#include "render/srgb_encoder.hpp"
 #include "view/orbit_camera.hpp"
 #include "view/overlay.hpp"
 #include "view/presenter.hpp"
@@ -45,6 +46,7 @@ ViewerResult run_viewer(Window& window, const vk::Device& device, const vk::Surf
     std::unique_ptr<render::Renderer> renderer = make_renderer(device, scene, presenter.extent(), o.samples);
     camera.resize(presenter.extent().width, presenter.extent().height);
 
+    const render::Srgb8Encoder encoder;  // to_srgb8's bytes, without a pow per channel
     ViewerResult result;
     double later_frames_ms = 0.0;
     double later_render_ms = 0.0;
@@ -107,7 +109,7 @@ ViewerResult run_viewer(Window& window, const vk::Device& device, const vk::Surf
         frame_options.camera = camera.overrides();
         const render::PreparedFrame frame = render::prepare_frame(scene, frame_options);
         const render::RenderOutput out = renderer->render(frame.settings, state.plan());
-        render::Rgb8Image image = render::to_srgb8(out.image);
+        render::Rgb8Image image = encoder.encode(out.image);
         if (o.overlay) {
             const std::string ms = last_frame_ms < 0.0 ? std::string("-") : fmt::format("{:.1f}", last_frame_ms);
             draw_overlay(image, {fmt::format("{}  {}", state.model_label(), state.shininess_label()),

@@ -1,0 +1,27 @@
+// srgb_encode_8bit (srgb.hpp) for whole images without a pow per channel, for the live viewer: the 255 code
+// boundaries are found once, exactly, by bisection over float bit patterns (the encoding is monotone in the float),
+// and each channel is then 8 comparisons. The result equals to_srgb8 byte for byte (tested on every boundary and a
+// dense sample of [0, 1], and end to end by tests/view against `fcomb render`'s PNG).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "render/float_image.hpp"
+#include "render/image_output.hpp"
+
+namespace fcomb::render {
+
+class Srgb8Encoder {
+public:
+    Srgb8Encoder();
+    uint8_t encode(float linear) const;           // == srgb_encode_8bit(linear), NaN and negatives -> 0
+    Rgb8Image encode(const FloatImage& image) const;  // == to_srgb8(image)
+    // The smallest float that encodes to `code` or more (code 1..255).
+    float lower_bound(int code) const { return lower_[static_cast<std::size_t>(code)]; }
+
+private:
+    std::array<float, 256> lower_{};  // [0] unused
+};
+
+}  // namespace fcomb::render
