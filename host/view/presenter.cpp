@@ -67,12 +67,13 @@ bool Presenter::present(const render::Rgb8Image& frame, render::Rgb8Image* read_
     }
     if (read_back && !readback_) throw vk::Error("Presenter: this surface does not allow reading swapchain images");
 
+    // The previous copy must be done before `acquired_` is signalled again (its wait has then executed) and before
+    // the staging buffer is rewritten.
+    done_.wait();
     const vk::Swapchain::Acquired acquired = swapchain_->acquire(acquired_.handle());
     if (!acquired.index) return false;  // out of date: nothing was signalled, nothing to undo
     const uint32_t index = *acquired.index;
     const VkImage image = swapchain_->images()[index];
-
-    done_.wait();
     done_.reset();
     // Pack RGB into the swapchain's byte order, alpha opaque.
     std::vector<uint8_t> texels(std::size_t{e.width} * e.height * kTexelBytes);
