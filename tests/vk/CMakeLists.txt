@@ -13,6 +13,7 @@ fcomb_add_spirv(fcomb_vk_test_shaders FCOMB_VK_TEST_SPV
 add_executable(fcomb_vk_tests
   test_compute.cpp
   test_devices.cpp
+  test_extensions.cpp
   test_fp16.cpp
   test_graphics.cpp
   test_spirv.cpp

@@ -15,4 +15,7 @@
 #include "fcomb/vk/pipeline.hpp"
 #include "fcomb/vk/queries.hpp"
 #include "fcomb/vk/render_pass.hpp"
+#include "fcomb/vk/semaphore.hpp"
 #include "fcomb/vk/shader.hpp"
+#include "fcomb/vk/surface.hpp"
+#include "fcomb/vk/swapchain.hpp"
