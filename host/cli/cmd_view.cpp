@@ -88,7 +88,7 @@ int run(const ViewCliOptions& o) {
   const render::TargetFormats formats = render::choose_formats(device);
   vo.samples = render::choose_samples(device, formats, render::requested_samples(c));
 
-  view::Window window(c.width, c.height, view::window_title(scene.name, o.model, ""));
+  view::Window window(c.width, c.height, "fcomb view - " + scene.name);  // the full title comes with frame 1
   const vk::Surface surface = window.create_surface(*session.instance);
   view::ViewerResult result;
   try {

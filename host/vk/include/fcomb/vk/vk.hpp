@@ -1,5 +1,5 @@
 // Umbrella header for the fcomb Vulkan layer (instance, device, buffers, images, compute and graphics pipelines,
-// render passes, commands, queries).
+// render passes, commands, queries, surfaces and swapchains).
 // Include the individual headers in library code; this one is for tools and tests.
 #pragma once
 
