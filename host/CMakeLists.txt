@@ -59,6 +59,8 @@ foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
     set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${dirs}")
   endif()
 endforeach()
+# Global, so tests (tests/view's image diff) link this corrected target instead of finding a broken one again.
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES IMPORTED_GLOBAL TRUE)
 find_package(glm CONFIG REQUIRED)
 add_library(fcomb_render STATIC
   render/scene_loader.cpp
@@ -79,6 +81,7 @@ add_library(fcomb_render STATIC
   render/image_metrics.cpp
   render/heatmap.cpp
   render/contact_sheet.cpp
+  render/srgb_encoder.cpp
 )
 target_include_directories(fcomb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcomb_render PUBLIC fcomb_models fcomb_analysis fcomb::vk fcomb_embedded_spirv glm::glm

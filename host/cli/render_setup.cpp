@@ -11,8 +11,8 @@
 
 namespace fcomb::cli {
 
-RenderSession open_render_session(const render::CommonCliOptions& c) {
-  RenderSession s{open_session(c.device, c.validation)};
+RenderSession open_render_session(const render::CommonCliOptions& c, const SessionExtensions& extensions) {
+  RenderSession s{open_session(c.device, c.validation, extensions)};
   const vk::Device& device = s.device();
   if (!device.queue_has_graphics()) {
     throw DeviceSetupError(fmt::format("device '{}' has no graphics queue", device.info().name));

@@ -24,7 +24,8 @@ struct RenderSession {
 
 // Opens --device (with --validation) and checks, before any large allocation, that it can render --width x
 // --height at --samples; throws DeviceSetupError or render::InputError with the reason.
-RenderSession open_render_session(const render::CommonCliOptions& c);
+// `extensions`: what the viewer adds (window system, swapchain).
+RenderSession open_render_session(const render::CommonCliOptions& c, const SessionExtensions& extensions = {});
 
 // Runs a rendering subcommand's body: render::InputError and render::ImageWriteError become one stderr line and
 // exit 2 (the other errors are main's).

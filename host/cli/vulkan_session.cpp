@@ -19,16 +19,18 @@ std::unique_ptr<vk::Instance> open_instance(const vk::InstanceOptions& options) 
   }
 }
 
-VulkanSession open_session(const std::string& selector, bool validation) {
+VulkanSession open_session(const std::string& selector, bool validation, const SessionExtensions& extensions) {
   VulkanSession s;
   try {
     vk::InstanceOptions io;
     io.validation = validation;
     io.synchronization_validation = validation;
+    io.extensions = extensions.instance;
     s.instance = open_instance(io);
     const vk::PhysicalDeviceInfo info = vk::select_device(*s.instance, selector);
     vk::DeviceOptions dopt;
     dopt.selector = selector;
+    dopt.extensions = extensions.device;
     const vk::DeviceFeatures supported = vk::supported_features(*s.instance, info);
     dopt.features.shader_float16 = supported.shader_float16;
     dopt.features.host_query_reset = supported.host_query_reset;

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fcomb/vk/device.hpp"
 #include "fcomb/vk/instance.hpp"
@@ -25,7 +26,13 @@ struct VulkanSession {
 // The instance, with "no Vulkan driver found" said in words when the loader finds none; DeviceSetupError on failure.
 std::unique_ptr<vk::Instance> open_instance(const vk::InstanceOptions& options);
 
+// Extensions beyond what every command needs: the viewer's window-system and swapchain extensions.
+struct SessionExtensions {
+  std::vector<std::string> instance;
+  std::vector<std::string> device;
+};
+
 // float16 is enabled when the device supports it (the f16 variants are skipped, and said so, otherwise).
-VulkanSession open_session(const std::string& selector, bool validation);
+VulkanSession open_session(const std::string& selector, bool validation, const SessionExtensions& extensions = {});
 
 }  // namespace fcomb::cli

@@ -1,5 +1,5 @@
 // Umbrella header for the fcomb Vulkan layer (instance, device, buffers, images, compute and graphics pipelines,
-// render passes, commands, queries).
+// render passes, commands, queries, surfaces and swapchains).
 // Include the individual headers in library code; this one is for tools and tests.
 #pragma once
 
@@ -15,4 +15,7 @@
 #include "fcomb/vk/pipeline.hpp"
 #include "fcomb/vk/queries.hpp"
 #include "fcomb/vk/render_pass.hpp"
+#include "fcomb/vk/semaphore.hpp"
 #include "fcomb/vk/shader.hpp"
+#include "fcomb/vk/surface.hpp"
+#include "fcomb/vk/swapchain.hpp"
