@@ -108,26 +108,11 @@ uint32_t texel_size(VkFormat format) {
 }
 
 namespace barrier {
+namespace {
 
-void image(VkCommandBuffer cb, const Image& image, VkImageLayout old_layout, VkImageLayout new_layout,
-           VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
-           VkAccessFlags dst_access) {
-    VkImageMemoryBarrier b{};
-    b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
-    b.srcAccessMask = src_access;
-    b.dstAccessMask = dst_access;
-    b.oldLayout = old_layout;
-    b.newLayout = new_layout;
-    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image.handle();
-    b.subresourceRange = {image.desc().aspect, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(cb, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
-}
-
-void color_image(VkCommandBuffer cb, VkImage image, VkImageLayout old_layout, VkImageLayout new_layout,
-                 VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
-                 VkAccessFlags dst_access) {
+void single_level(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect, VkImageLayout old_layout,
+                  VkImageLayout new_layout, VkPipelineStageFlags src_stage, VkAccessFlags src_access,
+                  VkPipelineStageFlags dst_stage, VkAccessFlags dst_access) {
     VkImageMemoryBarrier b{};
     b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
     b.srcAccessMask = src_access;
@@ -137,8 +122,24 @@ void color_image(VkCommandBuffer cb, VkImage image, VkImageLayout old_layout, Vk
     b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.image = image;
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    b.subresourceRange = {aspect, 0, 1, 0, 1};
     vkCmdPipelineBarrier(cb, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+}  // namespace
+
+void image(VkCommandBuffer cb, const Image& image, VkImageLayout old_layout, VkImageLayout new_layout,
+           VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
+           VkAccessFlags dst_access) {
+    single_level(cb, image.handle(), image.desc().aspect, old_layout, new_layout, src_stage, src_access, dst_stage,
+                 dst_access);
+}
+
+void color_image(VkCommandBuffer cb, VkImage image, VkImageLayout old_layout, VkImageLayout new_layout,
+                 VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
+                 VkAccessFlags dst_access) {
+    single_level(cb, image, VK_IMAGE_ASPECT_COLOR_BIT, old_layout, new_layout, src_stage, src_access, dst_stage,
+                 dst_access);
 }
 
 }  // namespace barrier
