@@ -30,7 +30,7 @@ constexpr const char* kKeyHelp =
     "  left drag         orbit the camera around the scene (world +Y stays up)\n"
     "  wheel             zoom (10 % per step)\n"
     "  Left / Right      previous / next specular model (every model `fcomb render --model` takes)\n"
-    "  1 .. 9            the first nine models in that order\n"
+    "  1 .. 9            the first nine models in that order (keypad digits too)\n"
     "  Up / Down         n (shininess, every material) times / divided by 1.25, within [1, 10000]\n"
     "  R                 reset camera, model and n to the command line's\n"
     "  Esc / Q           quit\n"

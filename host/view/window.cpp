@@ -39,6 +39,10 @@ std::optional<Key> key_for(int glfw_key) {
     if (glfw_key >= GLFW_KEY_1 && glfw_key <= GLFW_KEY_9) {
         return static_cast<Key>(static_cast<int>(Key::digit1) + (glfw_key - GLFW_KEY_1));
     }
+    // The keypad's digits mean the same (GLFW reports them as their own keys whatever Num Lock says).
+    if (glfw_key >= GLFW_KEY_KP_1 && glfw_key <= GLFW_KEY_KP_9) {
+        return static_cast<Key>(static_cast<int>(Key::digit1) + (glfw_key - GLFW_KEY_KP_1));
+    }
     return std::nullopt;
 }
 

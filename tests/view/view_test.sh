@@ -147,6 +147,12 @@ if wait_frame; then
     --width 400 --height 300 --validation --shininess 80
   grab "$tmp/e.xwd" "$tmp/ref_reset.png" "window after R differs from fcomb render with the command line's options"
 
+  # Digits pick a model by its place in the list (1 = the first); the keypad's digits too.
+  act key --window "$wid" 3
+  wait_frame "presented: schlick, " && pass || fail "3 did not select the third model (schlick)"
+  act key --window "$wid" KP_5
+  wait_frame "presented: f_kv, " && pass || fail "keypad 5 did not select the fifth model (f_kv)"
+
   xdotool key --window "$wid" q 2>/dev/null  # the window is gone before the key release: BadWindow
   wait "$viewer_pid"
   rc=$?
