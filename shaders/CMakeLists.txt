@@ -6,6 +6,7 @@ fcomb_add_spirv(fcomb_kernels_spirv FCOMB_KERNEL_SPV
   conform/evaluate.comp
   conform/evaluate_f16.comp
   conform/evaluate_pieces.comp
+  conform/evaluate_brdf.comp
   INCLUDE_DIRS include
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv
 )

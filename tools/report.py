@@ -88,7 +88,8 @@ def join(conform, bench):
     rows = []
     for k in throughput["coherent"]["kernels"]:
         name = k["name"]
-        if name == "empty":
+        if name == "empty" or name in PHYSICALLY_BASED:
+            # The BRDFs have conformance variants of their own now, but no error vs cos^n: not lobe rows.
             continue
         err = errors.get(SAME_FUNCTION.get(name, name))
         if err is None:

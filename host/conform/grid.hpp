@@ -19,4 +19,14 @@ struct Grid {
 // 99.999, 100, 256, 257, 1000, 10000}. Throws std::invalid_argument for counts below 2 or grids over 2^26 pairs.
 Grid make_grid(std::size_t cosine_count, std::size_t shininess_count);
 
+// The BRDF variants' inputs: (N.L, N.V, N.H, V.H) float 4-tuples, flattened, each computed in double from unit
+// vectors N = +z, V and L = reflect(V, H) for a half vector H (so N.H and V.H are consistent with N.L and N.V) and
+// then rounded to float. V over 12 polar angles (down to N.V = 1e-5, and N.V at and around kMinBrdfCosine), H over
+// 4 azimuths and 40 angles from N (0, then log-spaced 1e-4 .. 1.5 rad, so even n = 10000's lobe is sampled; large
+// angles put L below the horizon, N.L <= 0). Then the hard tuples: N = L = V (N.H = 1 exactly, the peak at normal
+// incidence), L = V at grazing angles, the mirror peak (N.H = 1) at grazing N.L = N.V, N.L at the kMinBrdfCosine
+// floor and its float neighbours, N.L = +0, -0, the smallest denormal, negative, L = -V (no half vector: N.H =
+// V.H = 0), and NaN.
+std::vector<float> brdf_tuples();
+
 }  // namespace fcomb::conform

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <functional>
+#include <span>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 #include "gpu/lobe_params.hpp"
 #include "gpu/pieces_params.hpp"
 #include "models/blinn_phong.hpp"
+#include "models/roughness_mapping.hpp"
 #include "models/domain.hpp"
 #include "models/lobe_variable.hpp"
 
@@ -56,11 +58,13 @@ struct Lobes {
   std::vector<std::byte> blocks;  // lobe_count blocks of block_size bytes, in the layout the kernel reads
   std::size_t block_size = 0;
   std::vector<float> ns;
-  std::vector<std::function<std::vector<Expected>(float)>> expected;  // acceptable values for an input x
+  std::vector<std::function<std::vector<Expected>(std::span<const float>)>> expected;  // acceptable values for an input
   std::string source;
   std::size_t skipped_n = 0;
   const char* kernel = "evaluate.comp.spv";
   std::vector<float> extra_inputs;  // the variant's own hard inputs, appended to the grid's (checked for every lobe)
+  bool grid_inputs = true;          // false: the inputs are extra_inputs alone (the BRDFs' cosine 4-tuples)
+  std::size_t stride = 1;           // floats per input (BRDFs: 4, a vec4 (N.L, N.V, N.H, V.H))
   std::size_t count() const { return ns.size(); }
   template <typename T>
   void add_block(const T& block) {
@@ -86,7 +90,7 @@ Lobes model_lobes(const Variant& v, const Grid& g, const ConformOptions& o) {
     l.source = std::string(to_string(ref->source()));
     l.add_block(p);
     l.ns.push_back(n);
-    l.expected.push_back([v, r = std::move(*ref)](float x) { return expected_values(v, r, x); });
+    l.expected.push_back([v, r = std::move(*ref)](std::span<const float> x) { return expected_values(v, r, x[0]); });
   }
   return l;
 }
@@ -121,7 +125,47 @@ Lobes pieces_lobes(const Grid& g, const ConformOptions& o) {
     for (auto& a : p.coeff) a[1] = static_cast<float>(a[1] * (1.0 + o.perturb_b1));
     l.add_block(p);
     l.ns.push_back(n);
-    l.expected.push_back([fit](float x) { return expected_pieces_values(fit, x); });
+    l.expected.push_back([fit](std::span<const float> x) { return expected_pieces_values(fit, x[0]); });
+  }
+  return l;
+}
+
+// FcombLobe blocks for the BRDFs, the renderer's mapping from each grid n (cook_torrance_from_shininess,
+// low_abc_from_shininess; host/bench/kernels.cpp, brdf_bench_block, packs them the same way) with cubic =
+// (alpha^2, F0, 0, 0) or (A, B, C, F0); inputs: the cosine 4-tuples of brdf_tuples. perturb_b1 perturbs cubic[1]
+// (F0, or B).
+Lobes brdf_lobes(const Variant& v, const Grid& g, const ConformOptions& o) {
+  Lobes l;
+  l.kernel = "evaluate_brdf.comp.spv";
+  l.source = "exact";
+  l.grid_inputs = false;
+  l.stride = 4;
+  l.extra_inputs = brdf_tuples();
+  for (float n : g.shininess) {
+    gpu::LobeParams p{};
+    p.shape[0] = n;
+    try {
+      if (v.glsl_model == gpu::kGlslModelCookTorrance) {
+        const CookTorranceParams ct = cook_torrance_from_shininess(n);
+        p.cubic[0] = static_cast<float>(ct.alpha2);
+        p.cubic[1] = static_cast<float>(ct.f0);
+      } else {
+        const AbcParams abc = low_abc_from_shininess(n);
+        p.cubic[0] = static_cast<float>(abc.a);
+        p.cubic[1] = static_cast<float>(abc.b);
+        p.cubic[2] = static_cast<float>(abc.c);
+        p.cubic[3] = static_cast<float>(abc.f0);
+      }
+    } catch (const DomainError&) {
+      ++l.skipped_n;
+      continue;
+    }
+    // The reference sees the block's float parameters as the mapping gives them (before any fault injection).
+    const std::array<float, 4> params{p.cubic[0], p.cubic[1], p.cubic[2], p.cubic[3]};
+    p.cubic[1] = static_cast<float>(p.cubic[1] * (1.0 + o.perturb_b1));
+    l.add_block(p);
+    l.ns.push_back(n);
+    l.expected.push_back([v, params](std::span<const float> x) { return expected_brdf_values(v, params, x); });
   }
   return l;
 }
@@ -131,7 +175,8 @@ std::vector<float> run_kernel(const vk::Device& device, std::span<const uint32_t
   const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   vk::Buffer in = vk::Buffer::device_local(device, inputs.size() * sizeof(float), usage);
   vk::Buffer lob = vk::Buffer::device_local(device, lobes.blocks.size(), usage);
-  const std::size_t count = inputs.size() * lobes.count();
+  const std::size_t input_count = inputs.size() / lobes.stride;
+  const std::size_t count = input_count * lobes.count();
   vk::Buffer out = vk::Buffer::device_local(device, count * sizeof(float), usage);
   in.upload(device, inputs);
   lob.upload_bytes(device, lobes.blocks.data(), lobes.blocks.size());
@@ -144,7 +189,7 @@ std::vector<float> run_kernel(const vk::Device& device, std::span<const uint32_t
   desc.spec.add(0, static_cast<int32_t>(model)).add(1, kLocalSize);
   vk::ComputePipeline pipeline(device, shader, desc);
   VkDescriptorSet set = pipeline.allocate_set({in, lob, out});
-  const uint32_t grid[2] = {static_cast<uint32_t>(inputs.size()), static_cast<uint32_t>(lobes.count())};
+  const uint32_t grid[2] = {static_cast<uint32_t>(input_count), static_cast<uint32_t>(lobes.count())};
   device.submit_and_wait([&](VkCommandBuffer cb) {
     vk::barrier::host_to_compute(cb);
     pipeline.bind(cb, set);
@@ -177,13 +222,15 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
                             bool& inputs_intact) {
   VariantResult r;
   r.variant = v;
-  const Lobes lobes = v.block == Block::pieces ? pieces_lobes(g, o) : model_lobes(v, g, o);
+  const bool brdf = v.block == Block::brdf;
+  const Lobes lobes = v.block == Block::pieces ? pieces_lobes(g, o) : brdf ? brdf_lobes(v, g, o) : model_lobes(v, g, o);
   r.skipped_n = lobes.skipped_n;
   r.source = lobes.source;
   if (lobes.count() == 0) return r;
-  std::vector<float> inputs = inputs_for(v, g);
+  std::vector<float> inputs = lobes.grid_inputs ? inputs_for(v, g) : std::vector<float>{};
   inputs.insert(inputs.end(), lobes.extra_inputs.begin(), lobes.extra_inputs.end());
-  r.inputs = inputs.size();
+  const std::size_t input_count = inputs.size() / lobes.stride;
+  r.inputs = input_count;
   const auto spirv = !o.spirv_override.empty() ? std::span<const uint32_t>(o.spirv_override) : gpu::embedded_spirv(lobes.kernel);
   const std::vector<float> results =
       run_kernel(device, spirv, o.glsl_model_override.value_or(v.glsl_model), inputs, lobes, inputs_intact);
@@ -197,8 +244,9 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
   for (std::size_t li = 0; li < lobes.count(); ++li) {
     const double epi_u = epicenter_u(ns[li]);
     const std::size_t band = Bands::index(ns[li]);
-    for (std::size_t xi = 0; xi < inputs.size(); ++xi) {
-      const float gpu = results[li * inputs.size() + xi];
+    for (std::size_t xi = 0; xi < input_count; ++xi) {
+      const float gpu = results[li * input_count + xi];
+      const std::span<const float> x(inputs.data() + xi * lobes.stride, lobes.stride);
       ++r.checked;
       if (std::bit_cast<uint32_t>(gpu) == kSentinel) {
         ++r.unwritten;
@@ -208,8 +256,8 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
         ++r.non_finite;
         continue;
       }
-      if (gpu < 0.0f || gpu > 1.0f) ++r.out_of_range;
-      const auto expected = lobes.expected[li](inputs[xi]);
+      if (gpu < 0.0f || (gpu > 1.0f && !brdf)) ++r.out_of_range;  // a BRDF is only >= 0 (1/sr, up to ~1e10)
+      const auto expected = lobes.expected[li](x);
       double best_ratio = 1e300;
       const Expected* best = nullptr;
       for (const Expected& e : expected) {
@@ -224,9 +272,17 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
       if (best_ratio <= 1.0 && std::abs(gpu - expected[0].value) > expected[0].tolerance) ++r.other_side;
       if (best_ratio > 1.0) {
         ++r.failures;
-        keep_worst(r.worst, {inputs[xi], ns[li], gpu, best->value, best->tolerance}, o.worst);
+        Offender off{x[brdf ? 2 : 0], ns[li], gpu, best->value, best->tolerance};
+        if (brdf) off.tuple.assign(x.begin(), x.end());
+        keep_worst(r.worst, off, o.worst);
       }
-      if (expected.size() == 1) r.max_abs_vs_reference = std::max(r.max_abs_vs_reference, std::abs(gpu - expected[0].value));
+      if (expected.size() == 1) {
+        r.max_abs_vs_reference = std::max(r.max_abs_vs_reference, std::abs(gpu - expected[0].value));
+        if (expected[0].value > 0x1p-100) {
+          r.max_rel_vs_reference = std::max(r.max_rel_vs_reference, std::abs(gpu - expected[0].value) / expected[0].value);
+        }
+      }
+      if (brdf) continue;  // no approximation error: a BRDF is not an approximation of c^n
       // The approximation error, measured on what the GPU returned, against c^n at the n asked for (the fits
       // variant clamps n to [5, 256] internally; that is part of its error here).
       const double n_asked = ns[li];
@@ -241,7 +297,7 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
       }
     }
   }
-  if (v.precision == Precision::fp32 && !pow_model) r.absolute_target_met = r.max_abs_vs_reference <= kAbsoluteTarget;
+  if (v.precision == Precision::fp32 && !pow_model && !brdf) r.absolute_target_met = r.max_abs_vs_reference <= kAbsoluteTarget;
   for (std::size_t i = 0; i < bands.size(); ++i) {
     if (sq_count[i] == 0) continue;
     bands[i].band = Bands::name(i);

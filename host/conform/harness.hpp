@@ -26,11 +26,12 @@ struct ConformOptions {
 };
 
 struct Offender {
-  float x;             // the input: cosine (fp32) or t = 1 - c (fp16)
+  float x;             // the input: cosine (fp32) or t = 1 - c (fp16); BRDFs: N.H
   float n;
   double gpu;
   double expected;     // nearest acceptable reference value
   double tolerance;
+  std::vector<float> tuple = {};  // BRDFs: the whole input (N.L, N.V, N.H, V.H)
 };
 
 struct BandError {
@@ -53,8 +54,9 @@ struct VariantResult {
   std::size_t either_side = 0;         // results with more than one acceptable value (threshold, denormal, boundary)
   std::size_t other_side = 0;          // of those, results only the other side's value explains (the GPU took it)
   double max_abs_vs_reference = 0.0;   // over inputs away from branch thresholds
+  double max_rel_vs_reference = 0.0;   // the same, relative, where the reference is above 2^-100 (BRDFs' measure)
   double max_tolerance_ratio = 0.0;    // max |gpu - expected| / tolerance
-  bool absolute_target_met = true;     // fp32 non-pow models: max_abs_vs_reference <= 2e-6
+  bool absolute_target_met = true;     // fp32 non-pow lobe models: max_abs_vs_reference <= 2e-6 (not the BRDFs)
   std::vector<Offender> worst;
   std::vector<BandError> bands;
   bool passed() const { return failures == 0 && unwritten == 0 && non_finite == 0 && out_of_range == 0 && absolute_target_met; }

@@ -1,6 +1,7 @@
 #include "conform/report.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace fcomb::conform {
 namespace {
@@ -14,7 +15,7 @@ std::string verdict(const VariantResult& r) {
   add(r.failures, "outside tolerance");
   add(r.unwritten, "unwritten");
   add(r.non_finite, "NaN/inf");
-  add(r.out_of_range, "outside [0, 1]");
+  add(r.out_of_range, r.variant.block == Block::brdf ? "negative" : "outside [0, 1]");
   if (!r.absolute_target_met) why += fmt::format("{}max error above {:g}", why.empty() ? "" : ", ", kAbsoluteTarget);
   return "FAIL (" + why + ")";
 }
@@ -27,8 +28,11 @@ std::string summary_table(const ConformReport& r) {
   s += "| variant | source | checked | max abs vs double reference | max error / tolerance | result |\n"
        "|---|---|---|---|---|---|\n";
   for (const auto& v : r.results) {
-    s += fmt::format("| {} | {} | {} | {:.3g} | {:.3f} | {} |\n", v.variant.name, v.source, v.checked,
-                     v.max_abs_vs_reference, v.max_tolerance_ratio, verdict(v));
+    // The BRDFs (1/sr, up to ~1e10 at grazing angles) are checked relatively: their column gives the max relative.
+    const std::string err = v.variant.block == Block::brdf ? fmt::format("{:.3g} relative", v.max_rel_vs_reference)
+                                                           : fmt::format("{:.3g}", v.max_abs_vs_reference);
+    s += fmt::format("| {} | {} | {} | {} | {:.3f} | {} |\n", v.variant.name, v.source, v.checked, err,
+                     v.max_tolerance_ratio, verdict(v));
   }
   for (const auto& skip : r.skipped_variants) s += fmt::format("\nskipped: {}\n", skip);
   if (!r.inputs_intact) s += "\nFAIL: input buffers changed during the run\n";
@@ -54,6 +58,11 @@ std::string worst_offenders(const ConformReport& r) {
     s += fmt::format("worst offenders, {} ({} = input):\n", v.variant.name,
                      v.variant.precision == Precision::fp32 ? "c" : "t");
     for (const auto& o : v.worst) {
+      if (!o.tuple.empty()) {
+        s += fmt::format("  (N.L, N.V, N.H, V.H) = ({:.9g})  n = {:.9g}  gpu = {:.9g}  expected = {:.9g} +- {:.3g}\n",
+                         fmt::join(o.tuple, ", "), o.n, o.gpu, o.expected, o.tolerance);
+        continue;
+      }
       s += fmt::format("  x = {:.9g} ({:#010x})  n = {:.9g}  gpu = {:.9g}  expected = {:.9g} +- {:.3g}\n", o.x,
                        std::bit_cast<uint32_t>(o.x), o.n, o.gpu, o.expected, o.tolerance);
     }
@@ -78,12 +87,15 @@ nlohmann::json to_json(const ConformReport& r) {
                          {"skipped_n", v.skipped_n},
                          {"either_side", v.either_side},
                          {"other_side", v.other_side},
+                         {"block", v.variant.block == Block::lobe ? "lobe" : v.variant.block == Block::pieces ? "pieces" : "brdf"},
                          {"max_abs_vs_reference", v.max_abs_vs_reference},
+                         {"max_rel_vs_reference", v.max_rel_vs_reference},
                          {"max_tolerance_ratio", v.max_tolerance_ratio},
                          {"absolute_target_met", v.absolute_target_met},
                          {"passed", v.passed()}};
     for (const auto& o : v.worst) {
       jv["worst"].push_back({{"input", o.x}, {"n", o.n}, {"gpu", o.gpu}, {"expected", o.expected}, {"tolerance", o.tolerance}});
+      if (!o.tuple.empty()) jv["worst"].back()["tuple"] = o.tuple;
     }
     for (const auto& b : v.bands) {
       jv["approximation_error"].push_back(

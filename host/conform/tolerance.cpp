@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "gpu/lobe_params.hpp"
 #include "models/blinn_phong.hpp"
+#include "models/cook_torrance.hpp"
+#include "models/low_abc.hpp"
 #include "models/f_kub2.hpp"
 #include "models/f_kv.hpp"
 #include "models/lobe_variable.hpp"
@@ -228,6 +231,46 @@ std::vector<Expected> expected_values(const Variant& v, const ModelInstance& ref
       out.push_back({value, tolerance_at(v, ref, cc, value)});
     }
   }
+  return out;
+}
+
+std::vector<Expected> expected_brdf_values(const Variant& v, const std::array<float, 4>& params,
+                                           std::span<const float> tuple) {
+  const double U = ulp(Precision::fp32), ln2 = std::log(2.0);
+  const BrdfCosines k{tuple[0], tuple[1], tuple[2], tuple[3]};
+  const auto floored = [](double c) { return std::clamp(std::isnan(c) ? 0.0 : c, kMinBrdfCosine, 1.0); };
+  const double nl = floored(k.n_dot_l), nv = floored(k.n_dot_v);
+  const double c = clamp_cosine(k.n_dot_h), x = 1.0 - c, inexact_x = c < 0.5 ? 1.0 : 0.0;
+  std::vector<Expected> out;
+  double value = 0.0, rel = 0.0, denominator = 1.0;
+  bool underflow_cut = false;
+  if (v.glsl_model == gpu::kGlslModelCookTorrance) {
+    CookTorranceParams p;
+    p.alpha2 = params[0];
+    p.f0 = params[1];
+    value = cook_torrance(k, p);
+    const double e = c > 0.0 ? x * (1.0 + c) / (c * c * p.alpha2) : std::numeric_limits<double>::infinity();
+    rel = std::isfinite(e) ? 31.0 + 9.5 * e : 31.0;
+    underflow_cut = !(e < 87.0 * (1.0 - 8.0 * U));
+    denominator = 4.0 * nl * nv;
+  } else {
+    AbcParams p;
+    p.a = params[0];
+    p.b = params[1];
+    p.c = params[2];
+    p.f0 = params[3];
+    value = low_abc(k, p);
+    const double bx = p.b * x, w = 1.0 + bx, l2 = std::log2(w), z = p.c * l2;
+    const double dw = U * (1.0 + (bx / w) * (1.0 + inexact_x));
+    const double log_abs = (w < 2.0 ? 0x1p-21 : 3.0 * U * l2) + dw / ln2;
+    const double dz = p.c * log_abs + U * z;
+    const double s_rel = ln2 * dz / U + 3.0 + 2.0 * z + 1.0;
+    rel = s_rel + 20.0;
+    denominator = nl * nv;
+  }
+  const double floor = 0x1p-126 * (1.0 + 1.0 / denominator);
+  out.push_back({value, rel * U * std::abs(value) + floor});
+  if (std::fpclassify(tuple[0]) == FP_SUBNORMAL || underflow_cut) out.push_back({0.0, floor});
   return out;
 }
 

@@ -14,6 +14,9 @@ std::vector<Variant> all_variants(bool with_fp16) {
   // glsl_model: evaluate_pieces.comp's entry point (0 fcomb_f_pieces, 1 index + fcomb_f_pieces_at from the buffer).
   v.push_back({"f_pieces", 0, Precision::fp32, Model::f_kub, false, Block::pieces});
   v.push_back({"f_pieces_indexed", 1, Precision::fp32, Model::f_kub, false, Block::pieces});
+  // The physically based BRDFs (not lobes of c): their own kernel, evaluate_brdf.comp, and cosine 4-tuples.
+  v.push_back({"cook_torrance", gpu::kGlslModelCookTorrance, Precision::fp32, Model::f_kub, false, Block::brdf});
+  v.push_back({"low_abc", gpu::kGlslModelLowAbc, Precision::fp32, Model::f_kub, false, Block::brdf});
   if (with_fp16) {
     for (Model m : {Model::f_kv, Model::f_kub, Model::f_kub2, Model::f_comb, Model::f_comb_minimax}) {
       v.push_back({std::string(to_string(m)) + "_f16", gpu::glsl_model_id(m), Precision::fp16, m});

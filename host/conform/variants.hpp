@@ -12,8 +12,10 @@ namespace fcomb::conform {
 enum class Precision { fp32, fp16 };
 
 // The parameter block a variant's kernel reads: FcombLobe (evaluate*.comp, every model in fcomb_specular) or
-// FcombPieces (evaluate_pieces.comp, F_PIECES, which has its own block and no Model of its own).
-enum class Block { lobe, pieces };
+// FcombPieces (evaluate_pieces.comp, F_PIECES, which has its own block and no Model of its own), or brdf
+// (evaluate_brdf.comp: Cook-Torrance and Low ABC, FcombLobe's cubic holding (alpha^2, F0) or (A, B, C, F0), inputs
+// the cosine 4-tuples (N.L, N.V, N.H, V.H) of conform::brdf_tuples instead of single cosines).
+enum class Block { lobe, pieces, brdf };
 
 // F_PIECES' conformance fits: fit_cubic_pieces at this target for each grid n.
 inline constexpr double kPiecesConformTarget = 1e-3;
@@ -23,12 +25,13 @@ struct Variant {
   int glsl_model;    // FCOMB_MODEL_* passed as the shader's specialization constant (Block::pieces: the entry point)
   Precision precision;
   Model reference;   // the C++ model the result is compared with (Block::pieces: unused, f_kub; the reference is
-                     // the F_PIECES fit, fcomb::cubic_pieces)
+                     // the F_PIECES fit, fcomb::cubic_pieces; Block::brdf: unused, f_kub; the reference is
+                     // fcomb::cook_torrance or fcomb::low_abc by glsl_model)
   bool paper_fit_in_shader = false;  // coefficients computed in the shader from n (paper fits, n clamped to [5, 256])
   Block block = Block::lobe;
 };
 
-// fp32: every model plus the in-shader fits variant and f_pieces; fp16: the polynomial models but F_PIECES.
+// fp32: every model plus the in-shader fits variant, f_pieces and the two BRDFs; fp16: the polynomial models but F_PIECES.
 std::vector<Variant> all_variants(bool with_fp16);
 std::optional<Variant> find_variant(const std::string& name, bool with_fp16);
 

@@ -5,6 +5,9 @@ fcomb_add_spirv(fcomb_conform_test_shaders FCOMB_CONFORM_TEST_SPV
   shaders/broken_skips_writes.comp
   shaders/broken_pieces_off_by_one.comp
   shaders/broken_pieces_no_result_clamp.comp
+  shaders/broken_brdf_fresnel4.comp
+  shaders/broken_brdf_no_nl_cut.comp
+  shaders/broken_brdf_no_cos4.comp
   INCLUDE_DIRS ${FCOMB_GLSL_INCLUDE_DIR}
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
 )

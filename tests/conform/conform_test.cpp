@@ -36,13 +36,15 @@ class Conform : public test::LavapipeTest {
 // The full default grid, every variant: what `fcomb conform` runs.
 TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
   const ConformReport r = run_conformance(*device_, ConformOptions{});
-  ASSERT_EQ(r.results.size(), 17u);  // 9 models + in-shader fits + 2 f_pieces entry points + 5 float16
+  ASSERT_EQ(r.results.size(), 19u);  // 9 models + in-shader fits + 2 f_pieces entry points + 2 BRDFs + 5 float16
   for (const auto& v : r.results) {
     EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
     EXPECT_EQ(v.checked, v.inputs * r.shininess) << v.variant.name;
     // The grid's inputs, plus float16's three hard t, plus F_PIECES' 5 per piece boundary per lobe.
     const std::size_t own = v.variant.precision == Precision::fp16 ? 3 : v.variant.block == Block::pieces ? 5 * r.shininess : 0;
-    if (v.variant.block == Block::pieces) {
+    if (v.variant.block == Block::brdf) {
+      EXPECT_EQ(v.inputs, brdf_tuples().size() / 4) << v.variant.name;  // the tuples alone, not the cosine grid
+    } else if (v.variant.block == Block::pieces) {
       EXPECT_GT(v.inputs, r.cosines + own) << v.variant.name;  // at least one boundary (the tail) per lobe, most 2-5
     } else {
       EXPECT_EQ(v.inputs, r.cosines + own) << v.variant.name;
@@ -58,7 +60,7 @@ TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
 TEST_F(Conform, Float32ModelsMeetTheAbsoluteTarget) {
   const ConformReport r = run_conformance(*device_, ConformOptions{});
   for (const auto& v : r.results) {
-    if (v.variant.precision != Precision::fp32 || v.variant.reference == Model::blinn_phong ||
+    if (v.variant.precision != Precision::fp32 || v.variant.block == Block::brdf || v.variant.reference == Model::blinn_phong ||
         v.variant.reference == Model::phong) {
       continue;
     }
@@ -167,6 +169,71 @@ TEST_F(Conform, PiecesFailOnACoefficientPerturbedBy1e4) {
   RecordProperty("harness_max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
   EXPECT_FALSE(r.passed());
   EXPECT_GT(r.results.at(0).failures, 0u);
+}
+
+// The physically based BRDFs: their own kernel and cosine 4-tuples on the same harness. The real kernels pass with
+// a tolerance that is tight enough to matter (max error / tolerance not absurdly small), and zero validation
+// messages (the fixture's TearDown); wrong kernels fail.
+TEST_F(Conform, BrdfsPassWithADerivedTolerance) {
+  ConformOptions o;  // the default grid
+  o.variants = {"cook_torrance", "low_abc"};
+  const ConformReport r = run_conformance(*device_, o);
+  ASSERT_EQ(r.results.size(), 2u);
+  EXPECT_TRUE(r.passed());
+  EXPECT_TRUE(r.inputs_intact);
+  for (const VariantResult& v : r.results) {
+    EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
+    EXPECT_EQ(v.skipped_n, 0u);
+    EXPECT_EQ(v.checked, v.inputs * r.shininess);
+    EXPECT_EQ(v.unwritten, 0u);
+    EXPECT_EQ(v.non_finite, 0u);
+    EXPECT_EQ(v.out_of_range, 0u);
+    EXPECT_TRUE(v.bands.empty());  // no error vs c^n
+    EXPECT_GT(v.max_tolerance_ratio, 1e-3) << v.variant.name;  // else the bound is too loose to catch anything
+    EXPECT_LT(v.max_tolerance_ratio, 1.0) << v.variant.name;
+    RecordProperty(v.variant.name + "_max_tolerance_ratio", fmt::format("{:.3g}", v.max_tolerance_ratio));
+    RecordProperty(v.variant.name + "_max_rel", fmt::format("{:.3g}", v.max_rel_vs_reference));
+  }
+}
+
+TEST_F(Conform, BrdfsFailOnFresnelExponent4) {
+  ConformOptions o = small({"cook_torrance", "low_abc"});
+  o.spirv_override = kernel("broken_brdf_fresnel4.comp.spv");
+  const ConformReport r = run_conformance(*device_, o);
+  EXPECT_FALSE(r.passed());
+  for (const VariantResult& v : r.results) {
+    RecordProperty(v.variant.name + "_failures", static_cast<int>(v.failures));
+    EXPECT_GT(v.failures, 1000u) << v.variant.name;
+  }
+}
+
+TEST_F(Conform, BrdfFailsWithoutTheNdotLCut) {
+  ConformOptions o = small({"cook_torrance"});
+  o.spirv_override = kernel("broken_brdf_no_nl_cut.comp.spv");
+  const ConformReport r = run_conformance(*device_, o);
+  RecordProperty("harness_failures", static_cast<int>(r.results.at(0).failures));
+  EXPECT_FALSE(r.passed());
+  EXPECT_GT(r.results.at(0).failures, 0u);
+  ASSERT_FALSE(r.results.at(0).worst.empty());
+  EXPECT_LE(r.results.at(0).worst[0].tuple.at(0), 0.0f);  // the offenders are the unlit tuples
+  EXPECT_EQ(r.results.at(0).worst[0].expected, 0.0);
+}
+
+TEST_F(Conform, BrdfFailsWithoutTheCos4Term) {
+  ConformOptions o = small({"cook_torrance"});
+  o.spirv_override = kernel("broken_brdf_no_cos4.comp.spv");
+  const ConformReport r = run_conformance(*device_, o);
+  RecordProperty("harness_failures", static_cast<int>(r.results.at(0).failures));
+  EXPECT_FALSE(r.passed());
+  EXPECT_GT(r.results.at(0).failures, 1000u);
+}
+
+TEST_F(Conform, BrdfsFailOnAPerturbedParameter) {
+  ConformOptions o = small({"cook_torrance", "low_abc"});
+  o.perturb_b1 = 1e-4;  // Cook-Torrance F0, Low ABC B, in the uploaded block only
+  const ConformReport r = run_conformance(*device_, o);
+  EXPECT_FALSE(r.passed());
+  for (const VariantResult& v : r.results) EXPECT_GT(v.failures, 0u) << v.variant.name;
 }
 
 TEST_F(Conform, UnknownVariantIsRejected) {

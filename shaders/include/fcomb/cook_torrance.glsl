@@ -1,14 +1,16 @@
 // Torrance-Sparrow / Cook-Torrance microfacet specular: Beckmann D, Schlick F, Cook-Torrance G, as separate small
 // functions (Filament style) and the full BRDF. Double-precision references: host/models/cook_torrance.hpp.
 // Library GLSL: no #version, no bindings; Vulkan GLSL 450 and GLSL ES 3.10.
-// The error bounds below are derived from the Vulkan precision rules, not measured function by function (fcomb
-// conform covers the lobes only); tests/render/pbr_render_test.cpp compares whole renders with the double BRDFs.
+// The error bounds below are derived from the Vulkan precision rules, not measured function by function; fcomb
+// conform checks the whole BRDF (variant cook_torrance, shaders/conform/evaluate_brdf.comp) against the double one
+// with its own derived bound (host/conform/tolerance.hpp, expected_brdf_values), and
+// tests/render/pbr_render_test.cpp compares whole renders with the double BRDFs.
 #ifndef FCOMB_COOK_TORRANCE_GLSL
 #define FCOMB_COOK_TORRANCE_GLSL
 #include "lobe.glsl"
 
-// Renderer model id (a BRDF, not a lobe of c alone: not in fcomb::Model, lobe.glsl or fcomb conform; the renderer's
-// list is host/render/shading_model.cpp).
+// Renderer model id (a BRDF, not a lobe of c alone: not in fcomb::Model or lobe.glsl; fcomb conform runs it as
+// the variant cook_torrance with its own kernel; the renderer's list is host/render/shading_model.cpp).
 #define FCOMB_MODEL_COOK_TORRANCE 20
 
 // Filament's MIN_N_DOT_V: N.V, N.L and V.H in denominators are at least this, so grazing angles stay finite.

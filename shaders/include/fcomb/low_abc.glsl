@@ -7,7 +7,8 @@
 #define FCOMB_LOW_ABC_GLSL
 #include "cook_torrance.glsl"
 
-// Renderer model id (a BRDF, not a lobe of c alone: not in fcomb::Model, lobe.glsl or fcomb conform).
+// Renderer model id (a BRDF, not a lobe of c alone: not in fcomb::Model or lobe.glsl; fcomb conform runs it as
+// the variant low_abc with its own kernel, shaders/conform/evaluate_brdf.comp).
 #define FCOMB_MODEL_LOW_ABC 21
 
 // The ABC-like distribution S(f) = A / (1 + B f^2)^C at f = sqrt(1 - N.H), as the paper prints it:
