@@ -71,4 +71,5 @@ endif()
 # fcomb render --model cook_torrance / low_abc on lavapipe with validation: highlight position, CPU reference, no NaN.
 add_executable(fcomb_pbr_render_tests render/pbr_render_test.cpp)
 target_link_libraries(fcomb_pbr_render_tests PRIVATE fcomb_render fcomb_render_test_scenes GTest::gtest_main)
+target_include_directories(fcomb_pbr_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # lavapipe_fixture.hpp
 fcomb_discover_vulkan_tests(fcomb_pbr_render_tests PREFIX "render." TIMEOUT 300)

@@ -1,9 +1,11 @@
-// A validated lavapipe device for GPU tests outside tests/vk: validation and synchronization validation on, float16
-// enabled, and zero validation messages required when the test ends (including leak reports at destroy).
+// A validated lavapipe device for GPU tests outside tests/vk (conformance, bench, renderer): validation and
+// synchronization validation on, float16 enabled, and zero validation messages required when the test ends
+// (including leak reports at destroy). FCOMB_VK_TEST_DEVICE selects another device.
 #pragma once
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <memory>
 
 #include "fcomb/vk/device.hpp"
@@ -19,7 +21,8 @@ class LavapipeTest : public ::testing::Test {
     io.synchronization_validation = true;
     instance_ = std::make_unique<vk::Instance>(io);
     vk::DeviceOptions d;
-    d.selector = "llvmpipe";
+    const char* selector = std::getenv("FCOMB_VK_TEST_DEVICE");  // another device by hand; lavapipe under ctest
+    d.selector = selector ? selector : "llvmpipe";
     d.features.shader_float16 = true;
     device_ = std::make_unique<vk::Device>(*instance_, d);
   }

@@ -15,6 +15,7 @@ add_executable(fcomb_render_tests
   image_tools_test.cpp
 )
 target_link_libraries(fcomb_render_tests PRIVATE fcomb_render fcomb_render_test_scenes GTest::gtest_main)
+target_include_directories(fcomb_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # lavapipe_fixture.hpp
 fcomb_discover_vulkan_tests(fcomb_render_tests PREFIX "render." TIMEOUT 300)
 
 # The render and compare commands end to end: exit codes, one-line errors, determinism, compare outputs.

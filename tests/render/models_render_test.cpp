@@ -117,7 +117,7 @@ TEST_F(ModelsRenderTest, MaterialsMayChooseTheirModel) {
     EXPECT_EQ(plan.pipelines[1].name, "f_kv");
     FrameOptions fo;
     fo.width = fo.height = 48;
-    Renderer renderer(*device, scene, 48, 48, VK_SAMPLE_COUNT_1_BIT);
+    Renderer renderer(*device_, scene, 48, 48, VK_SAMPLE_COUNT_1_BIT);
     const RenderOutput out = renderer.render(prepare_frame(scene, fo).settings, plan);
     EXPECT_EQ(out.image.non_finite_count(), 0u);
     EXPECT_EQ(renderer.built_pipelines().size(), 2u);

@@ -17,24 +17,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr uint32_t kSize = 128;
 
-struct Peak {
-    uint32_t x = 0, y = 0;
-    double value = -1.0;
-};
-Peak brightest(const FloatImage& img) {
-    Peak p;
-    for (uint32_t y = 0; y < img.height; ++y) {
-        for (uint32_t x = 0; x < img.width; ++x) {
-            const float* v = img.at(x, y);
-            const double sum = double{v[0]} + v[1] + v[2];
-            if (sum > p.value) p = {x, y, sum};
-        }
-    }
-    return p;
-}
-double distance(const Peak& a, const Peak& b) {
-    return std::hypot(static_cast<double>(a.x) - b.x, static_cast<double>(a.y) - b.y);
-}
 
 class PbrRenderTest : public RenderTest {
 protected:
@@ -47,7 +29,7 @@ protected:
         shading.force_model = true;
         shading.normalize = normalize;
         Rendered r{{}, prepare_frame(scene, options), plan_shading(scene, shading)};
-        Renderer renderer(*device, scene, kSize, kSize, samples);
+        Renderer renderer(*device_, scene, kSize, kSize, samples);
         r.image = renderer.render(r.frame.settings, r.plan).image;
         return r;
     }

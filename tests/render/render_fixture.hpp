@@ -1,17 +1,15 @@
-// Shared by the renderer tests: a validated Vulkan instance + device on the test device (lavapipe under ctest),
-// zero validation messages required at teardown, and one-call rendering of a scene file.
+// Shared by the renderer tests: the validated lavapipe device of tests/lavapipe_fixture.hpp, a scratch folder per
+// test, one-call rendering of a scene file, and where a render's highlight is.
 #pragma once
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
-#include <memory>
-#include <optional>
 #include <string>
 
-#include "fcomb/vk/device.hpp"
-#include "fcomb/vk/instance.hpp"
+#include "lavapipe_fixture.hpp"
 #include "render/frame_setup.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_loader.hpp"
@@ -20,26 +18,16 @@
 
 namespace fcomb::render::test {
 
-class RenderTest : public ::testing::Test {
+class RenderTest : public fcomb::test::LavapipeTest {
 protected:
     void SetUp() override {
-        vk::InstanceOptions io;
-        io.validation = true;
-        io.synchronization_validation = true;
-        instance.emplace(io);
-        log = instance->shared_log();
-        vk::DeviceOptions dopt;
-        const char* s = std::getenv("FCOMB_VK_TEST_DEVICE");
-        dopt.selector = s ? s : "";
-        device.emplace(*instance, dopt);
+        LavapipeTest::SetUp();
         dir = std::filesystem::temp_directory_path() /
               ("fcomb_render_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         std::filesystem::create_directories(dir);
     }
     void TearDown() override {
-        device.reset();
-        instance.reset();
-        EXPECT_EQ(log->count(), 0u) << log->summary();
+        LavapipeTest::TearDown();
         std::error_code ec;
         std::filesystem::remove_all(dir, ec);
     }
@@ -63,15 +51,32 @@ protected:
         shading.default_model = *parse_shading_model(model);
         shading.force_model = true;
         Rendered r{{}, prepare_frame(scene, options), plan_shading(scene, shading)};
-        Renderer renderer(*device, scene, size, size, samples);
+        Renderer renderer(*device_, scene, size, size, samples);
         r.image = renderer.render(r.frame.settings, r.plan).image;
         return r;
     }
 
-    std::optional<vk::Instance> instance;
-    std::optional<vk::Device> device;
-    std::shared_ptr<vk::MessageLog> log;
     std::filesystem::path dir;
 };
+
+// The brightest pixel (sum of RGB): where a render puts its highlight.
+struct Peak {
+    uint32_t x = 0, y = 0;
+    double value = -1.0;
+};
+inline Peak brightest(const FloatImage& img) {
+    Peak p;
+    for (uint32_t y = 0; y < img.height; ++y) {
+        for (uint32_t x = 0; x < img.width; ++x) {
+            const float* v = img.at(x, y);
+            const double sum = double{v[0]} + v[1] + v[2];
+            if (sum > p.value) p = {x, y, sum};
+        }
+    }
+    return p;
+}
+inline double distance(const Peak& a, const Peak& b) {
+    return std::hypot(static_cast<double>(a.x) - b.x, static_cast<double>(a.y) - b.y);
+}
 
 }  // namespace fcomb::render::test

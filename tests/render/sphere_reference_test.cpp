@@ -58,22 +58,6 @@ Reference cpu_sphere(const PreparedFrame& frame, const Scene& scene, double n) {
     return ref;
 }
 
-struct Peak {
-    uint32_t x = 0, y = 0;
-    double value = -1.0;
-};
-Peak brightest(const FloatImage& img) {
-    Peak p;
-    for (uint32_t y = 0; y < img.height; ++y) {
-        for (uint32_t x = 0; x < img.width; ++x) {
-            const float* v = img.at(x, y);
-            const double sum = double{v[0]} + v[1] + v[2];
-            if (sum > p.value) p = {x, y, sum};
-        }
-    }
-    return p;
-}
-
 class SphereReferenceTest : public RenderTest {};
 
 TEST_F(SphereReferenceTest, BlinnPhongMatchesCpuShading) {
@@ -89,7 +73,7 @@ TEST_F(SphereReferenceTest, BlinnPhongMatchesCpuShading) {
     const Peak gpu = brightest(r.image);
     const Peak cpu = brightest(ref.image);
     // Highlight position: the brightest pixel lands within 1.5 px (measured: same pixel).
-    EXPECT_LE(std::hypot(static_cast<double>(gpu.x) - cpu.x, static_cast<double>(gpu.y) - cpu.y), 1.5)
+    EXPECT_LE(distance(gpu, cpu), 1.5)
         << "GPU peak (" << gpu.x << ", " << gpu.y << "), CPU (" << cpu.x << ", " << cpu.y << ")";
     // Peak value within 1/255 of the CPU value (summed over RGB: 3/255).
     EXPECT_NEAR(gpu.value, cpu.value, 3.0 / 255.0);
