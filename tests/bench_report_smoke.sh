@@ -3,15 +3,7 @@
 set -u
 fcomb=$1
 python=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failed=0
-passed=0
-check() {  # check DESCRIPTION COMMAND...
-  local what=$1
-  shift
-  if "$@" >"$tmp/log" 2>&1; then passed=$((passed + 1)); else echo "FAIL: $what"; tail -20 "$tmp/log"; failed=$((failed + 1)); fi
-}
+. "$(dirname "$0")/lib/checks.sh"
 check "bench --quick --validation" "$fcomb" bench --quick --validation --json "$tmp/bench.json"
 check "bench JSON has every section" "$python" -c "
 import json, sys
@@ -28,5 +20,4 @@ check "report from the bench run" "$fcomb" report --quick --out "$tmp/report" --
 check "report page and plots" test -s "$tmp/report/README.md" -a -s "$tmp/report/report.json" -a -s "$tmp/report/pareto_32-100.png"
 check "report lists the physically based models' cost" grep -q "^| Cook-Torrance (Beckmann) | [0-9]" "$tmp/report/README.md"
 check "report rejects a missing input" bash -c "'$fcomb' report --out '$tmp/r2' --bench /nonexistent.json 2>/dev/null; test \$? -eq 2"
-echo "bench/report smoke: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish "bench/report smoke"

@@ -4,18 +4,10 @@
 set -u
 glslc=$1
 include=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-check() {  # check NAME COMMAND...
-  local name=$1
-  shift
-  if "$@" >"$tmp/log" 2>&1; then passed=$((passed + 1)); else echo "FAIL: $name"; cat "$tmp/log"; failed=$((failed + 1)); fi
-}
+. "$(dirname "$0")/../lib/checks.sh"
 for f in "$include"/fcomb/*.glsl; do
   name=fcomb/$(basename "$f")
-  if grep -nE '^\s*#\s*version|binding\s*=' "$f"; then echo "FAIL: $name has #version or a binding"; failed=$((failed + 1)); fi
+  if grep -nE '^\s*#\s*version|binding\s*=' "$f"; then fail "$name has #version or a binding"; fi
   ext=""
   [ "$(basename "$f")" = f16.glsl ] && ext="#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require"
   printf '#version 450\n#extension GL_GOOGLE_include_directive : require\n%s\n#include "%s"\n#include "%s"\nlayout(local_size_x = 1) in;\nvoid main() {}\n' "$ext" "$name" "$name" >"$tmp/v.comp"
@@ -25,5 +17,4 @@ for f in "$include"/fcomb/*.glsl; do
     check "$name (GLSL ES 3.10)" "$glslc" --target-env=opengl -std=310es -I "$include" "$tmp/e.comp" -o "$tmp/e.spv"
   fi
 done
-echo "glsl library: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish "glsl library"

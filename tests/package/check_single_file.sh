@@ -9,21 +9,13 @@ glslang=$1
 single=$2
 single16=$3
 library=$4
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-check() {  # check NAME COMMAND...
-  local name=$1
-  shift
-  if "$@" >"$tmp/log" 2>&1; then passed=$((passed + 1)); else echo "FAIL: $name"; cat "$tmp/log"; failed=$((failed + 1)); fi
-}
+. "$(dirname "$0")/../lib/checks.sh"
 for f in "$single" "$single16"; do
-  if grep -nE '^\s*#\s*(version|include|extension)' "$f"; then echo "FAIL: $f has #version, #include or #extension"; failed=$((failed + 1)); fi
+  if grep -nE '^\s*#\s*(version|include|extension)' "$f"; then fail "$f has #version, #include or #extension"; fi
 done
 # Every function defined in the library is in the single files.
 for fn in $(grep -hoE '^(float|float16_t|vec4|FcombLobe16) fcomb_\w+' "$library"/fcomb/*.glsl | awk '{print $2}' | sort -u); do
-  if ! grep -qE "^\S+ $fn\(" "$single" "$single16"; then echo "FAIL: $fn missing from the single files"; failed=$((failed + 1)); fi
+  if ! grep -qE "^\S+ $fn\(" "$single" "$single16"; then fail "$fn missing from the single files"; fi
 done
 
 body='layout(local_size_x = 64) in;
@@ -54,5 +46,4 @@ void main() {
 check "fcomb_f16.glsl as Vulkan GLSL 450" "$glslang" -V --target-env vulkan1.1 -o "$tmp/f16.spv" "$tmp/f16.comp"
 { printf '#version 450\n#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n'; cat "$single" "$single16" "$single"; printf '%s\n' "$body16"; } >"$tmp/both.comp"
 check "fcomb.glsl + fcomb_f16.glsl + fcomb.glsl in one shader" "$glslang" -V --target-env vulkan1.1 -o "$tmp/both.spv" "$tmp/both.comp"
-echo "glsl single file: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish "glsl single file"

@@ -14,15 +14,7 @@ cross=$2
 glslang=$3
 include=$4
 src=$5
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-check() {  # check NAME COMMAND...
-  local name=$1
-  shift
-  if "$@" >"$tmp/log" 2>&1; then passed=$((passed + 1)); else echo "FAIL: $name"; cat "$tmp/log"; failed=$((failed + 1)); fi
-}
+. "$(dirname "$0")/../lib/checks.sh"
 contains() {  # contains FILE PATTERN...
   local f=$1
   shift
@@ -61,5 +53,4 @@ check "spirv-cross --hlsl 6.0 (float16)" "$cross" "$tmp/h.spv" --hlsl --shader-m
 check "HLSL 6.0 float16 is min16float" contains "$tmp/h60.hlsl" "min16float fcomb_f_comb_f16\("
 check "HLSL 6.0 float16 compiles" "$glslang" -D -V -e main -S comp -o "$tmp/h60.spv" "$tmp/h60.hlsl"
 
-echo "translate: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish "translate"
