@@ -1,6 +1,7 @@
 #include "fcomb/vk/device.hpp"
 
 #include "fcomb/vk/error.hpp"
+#include "enumerate.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -8,16 +9,6 @@
 
 namespace fcomb::vk {
 namespace {
-
-bool has_device_extension(VkPhysicalDevice device, const char* name) {
-    uint32_t count = 0;
-    check(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr), "vkEnumerateDeviceExtensionProperties");
-    std::vector<VkExtensionProperties> extensions(count);
-    check(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data()),
-          "vkEnumerateDeviceExtensionProperties");
-    return std::any_of(extensions.begin(), extensions.begin() + count,
-                       [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
-}
 
 // Which feature structs may be chained, and which extension must be enabled to use them below 1.2.
 struct FeatureAvailability {
@@ -27,18 +18,18 @@ struct FeatureAvailability {
     const char* host_reset_extension = nullptr;
 };
 
-FeatureAvailability availability(uint32_t api_version, VkPhysicalDevice device) {
+FeatureAvailability availability(uint32_t api_version, const std::vector<VkExtensionProperties>& device_extensions) {
     FeatureAvailability a;
     if (api_version >= VK_API_VERSION_1_2) {
         a.float16_struct = true;
         a.host_reset_struct = true;
         return a;
     }
-    if (has_device_extension(device, VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME)) {
+    if (detail::has_extension(device_extensions, VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME)) {
         a.float16_struct = true;
         a.float16_extension = VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME;
     }
-    if (has_device_extension(device, VK_EXT_HOST_QUERY_RESET_EXTENSION_NAME)) {
+    if (detail::has_extension(device_extensions, VK_EXT_HOST_QUERY_RESET_EXTENSION_NAME)) {
         a.host_reset_struct = true;
         a.host_reset_extension = VK_EXT_HOST_QUERY_RESET_EXTENSION_NAME;
     }
@@ -52,7 +43,7 @@ uint32_t effective_api(const Instance& instance, const PhysicalDeviceInfo& devic
 }  // namespace
 
 DeviceFeatures supported_features(const Instance& instance, const PhysicalDeviceInfo& device) {
-    const FeatureAvailability a = availability(effective_api(instance, device), device.handle);
+    const FeatureAvailability a = availability(effective_api(instance, device), detail::device_extensions(device.handle));
     VkPhysicalDevice16BitStorageFeatures storage16{};
     storage16.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES;
     VkPhysicalDeviceShaderFloat16Int8Features float16{};
@@ -129,7 +120,8 @@ Device::Device(const Instance& instance, const DeviceOptions& options)
     }
 
     // Enable only what was asked for: extra features can change driver code paths and hide bugs.
-    const FeatureAvailability a = availability(api_version_, info_.handle);
+    const std::vector<VkExtensionProperties> offered = detail::device_extensions(info_.handle);
+    const FeatureAvailability a = availability(api_version_, offered);
     std::vector<const char*> extensions;
     VkPhysicalDevice16BitStorageFeatures storage16{};
     storage16.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES;
@@ -161,7 +153,7 @@ Device::Device(const Instance& instance, const DeviceOptions& options)
     }
 
     for (const std::string& name : options.extensions) {
-        if (!has_device_extension(info_.handle, name.c_str())) {
+        if (!detail::has_extension(offered, name.c_str())) {
             throw Error("device '" + info_.name + "' does not support extension " + name,
                         VK_ERROR_EXTENSION_NOT_PRESENT);
         }

@@ -1,6 +1,7 @@
 #include "fcomb/vk/instance.hpp"
 
 #include "fcomb/vk/error.hpp"
+#include "enumerate.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -12,28 +13,16 @@ namespace {
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
 std::vector<VkLayerProperties> instance_layers() {
-    uint32_t count = 0;
-    check(vkEnumerateInstanceLayerProperties(&count, nullptr), "vkEnumerateInstanceLayerProperties");
-    std::vector<VkLayerProperties> layers(count);
-    check(vkEnumerateInstanceLayerProperties(&count, layers.data()), "vkEnumerateInstanceLayerProperties");
-    layers.resize(count);
-    return layers;
+    return detail::enumerate<VkLayerProperties>(vkEnumerateInstanceLayerProperties,
+                                                "vkEnumerateInstanceLayerProperties");
 }
 
 std::vector<VkExtensionProperties> instance_extensions(const char* layer) {
-    uint32_t count = 0;
-    check(vkEnumerateInstanceExtensionProperties(layer, &count, nullptr), "vkEnumerateInstanceExtensionProperties");
-    std::vector<VkExtensionProperties> extensions(count);
-    check(vkEnumerateInstanceExtensionProperties(layer, &count, extensions.data()),
-          "vkEnumerateInstanceExtensionProperties");
-    extensions.resize(count);
-    return extensions;
+    return detail::enumerate<VkExtensionProperties>(vkEnumerateInstanceExtensionProperties,
+                                                    "vkEnumerateInstanceExtensionProperties", layer);
 }
 
-bool has_extension(const std::vector<VkExtensionProperties>& extensions, const char* name) {
-    return std::any_of(extensions.begin(), extensions.end(),
-                       [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
-}
+using detail::has_extension;
 
 const char* severity_name(VkDebugUtilsMessageSeverityFlagBitsEXT severity) {
     if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) return "ERROR";
@@ -257,12 +246,7 @@ Instance& Instance::operator=(Instance&& other) noexcept {
 }
 
 std::vector<VkPhysicalDevice> Instance::physical_devices() const {
-    uint32_t count = 0;
-    check(vkEnumeratePhysicalDevices(handle(), &count, nullptr), "vkEnumeratePhysicalDevices");
-    std::vector<VkPhysicalDevice> devices(count);
-    check(vkEnumeratePhysicalDevices(handle(), &count, devices.data()), "vkEnumeratePhysicalDevices");
-    devices.resize(count);
-    return devices;
+    return detail::enumerate<VkPhysicalDevice>(vkEnumeratePhysicalDevices, "vkEnumeratePhysicalDevices", handle());
 }
 
 }  // namespace fcomb::vk

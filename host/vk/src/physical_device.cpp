@@ -1,6 +1,7 @@
 #include "fcomb/vk/physical_device.hpp"
 
 #include "fcomb/vk/error.hpp"
+#include "enumerate.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -19,16 +20,6 @@ std::string lower(std::string_view s) {
 
 bool contains(const std::string& haystack, const std::string& needle) {
     return !needle.empty() && lower(haystack).find(needle) != std::string::npos;
-}
-
-bool supports_extension(VkPhysicalDevice device, const char* name) {
-    uint32_t count = 0;
-    check(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr), "vkEnumerateDeviceExtensionProperties");
-    std::vector<VkExtensionProperties> extensions(count);
-    check(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data()),
-          "vkEnumerateDeviceExtensionProperties");
-    return std::any_of(extensions.begin(), extensions.begin() + count,
-                       [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
 }
 
 std::string available_list(const std::vector<PhysicalDeviceInfo>& devices) {
@@ -64,7 +55,7 @@ std::vector<PhysicalDeviceInfo> list_devices(const Instance& instance) {
 
         // The struct is core only where both the instance and the device speak 1.2.
         const bool core12 = std::min(instance.api_version(), props.apiVersion) >= VK_API_VERSION_1_2;
-        if (core12 || supports_extension(handles[i], VK_KHR_DRIVER_PROPERTIES_EXTENSION_NAME)) {
+        if (core12 || detail::has_extension(detail::device_extensions(handles[i]), VK_KHR_DRIVER_PROPERTIES_EXTENSION_NAME)) {
             VkPhysicalDeviceDriverProperties driver{};
             driver.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES;
             VkPhysicalDeviceProperties2 props2{};

@@ -1,6 +1,7 @@
 #include "fcomb/vk/surface.hpp"
 
 #include "fcomb/vk/error.hpp"
+#include "enumerate.hpp"
 
 namespace fcomb::vk {
 
@@ -22,25 +23,15 @@ VkSurfaceCapabilitiesKHR Surface::capabilities(const Device& device) const {
 }
 
 std::vector<VkSurfaceFormatKHR> Surface::formats(const Device& device) const {
-    uint32_t count = 0;
-    check(vkGetPhysicalDeviceSurfaceFormatsKHR(device.physical_device(), handle(), &count, nullptr),
-          "vkGetPhysicalDeviceSurfaceFormatsKHR");
-    std::vector<VkSurfaceFormatKHR> out(count);
-    check(vkGetPhysicalDeviceSurfaceFormatsKHR(device.physical_device(), handle(), &count, out.data()),
-          "vkGetPhysicalDeviceSurfaceFormatsKHR");
-    out.resize(count);
-    return out;
+    return detail::enumerate<VkSurfaceFormatKHR>(vkGetPhysicalDeviceSurfaceFormatsKHR,
+                                                 "vkGetPhysicalDeviceSurfaceFormatsKHR", device.physical_device(),
+                                                 handle());
 }
 
 std::vector<VkPresentModeKHR> Surface::present_modes(const Device& device) const {
-    uint32_t count = 0;
-    check(vkGetPhysicalDeviceSurfacePresentModesKHR(device.physical_device(), handle(), &count, nullptr),
-          "vkGetPhysicalDeviceSurfacePresentModesKHR");
-    std::vector<VkPresentModeKHR> out(count);
-    check(vkGetPhysicalDeviceSurfacePresentModesKHR(device.physical_device(), handle(), &count, out.data()),
-          "vkGetPhysicalDeviceSurfacePresentModesKHR");
-    out.resize(count);
-    return out;
+    return detail::enumerate<VkPresentModeKHR>(vkGetPhysicalDeviceSurfacePresentModesKHR,
+                                               "vkGetPhysicalDeviceSurfacePresentModesKHR", device.physical_device(),
+                                               handle());
 }
 
 }  // namespace fcomb::vk
