@@ -4,17 +4,11 @@
 #include <cctype>
 #include <string>
 
-#include <unistd.h>
-
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 namespace fcomb::render {
 namespace {
-
-std::filesystem::path temp_path(const std::filesystem::path& path) {
-    return std::filesystem::path(path).concat(fmt::format(".tmp{}", ::getpid()));
-}
 
 OIIO::ImageSpec png_spec(const Rgb8Image& image) {
     OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3, OIIO::TypeDesc::UINT8);
@@ -22,10 +16,9 @@ OIIO::ImageSpec png_spec(const Rgb8Image& image) {
     return spec;
 }
 
-// Encodes `pixels` (type, channels) into `file` by format name, not file name: a temporary file's extension would
-// not tell OpenImageIO the format. A failed write removes what it began.
-void encode(const std::filesystem::path& file, const char* format, const OIIO::ImageSpec& spec, const void* pixels,
-            const std::filesystem::path& shown_as) {
+// Encodes `pixels` (type, channels) into `file` by format name, not file name: a staged temporary's extension
+// would not tell OpenImageIO the format. A failed write removes what it began.
+void encode(const std::filesystem::path& file, const char* format, const OIIO::ImageSpec& spec, const void* pixels) {
     auto out = OIIO::ImageOutput::create(format);
     if (!out) throw ImageWriteError(fmt::format("OpenImageIO has no {} writer: {}", format, OIIO::geterror()));
     const bool ok = out->open(file.string(), spec) && out->write_image(spec.format, pixels) && out->close();
@@ -34,51 +27,8 @@ void encode(const std::filesystem::path& file, const char* format, const OIIO::I
         out.reset();
         std::error_code ec;
         std::filesystem::remove(file, ec);
-        throw ImageWriteError(fmt::format("cannot write {}: {}", shown_as.string(), why.empty() ? "write failed" : why));
+        throw ImageWriteError(fmt::format("cannot write {}: {}", file.string(), why.empty() ? "write failed" : why));
     }
-}
-
-// encode() into a temporary file beside `path`, renamed over it.
-void write_atomically(const std::filesystem::path& path, const char* format, const OIIO::ImageSpec& spec,
-                      const void* pixels) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (!path.parent_path().empty()) {
-        fs::create_directories(path.parent_path(), ec);
-        if (ec) throw ImageWriteError(fmt::format("cannot create folder {}: {}", path.parent_path().string(), ec.message()));
-    }
-    const fs::path tmp = temp_path(path);
-    encode(tmp, format, spec, pixels, path);
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
-        throw ImageWriteError(fmt::format("cannot move {} into place: {}", path.string(), ec.message()));
-    }
-}
-
-// The file's spec, pixels and OpenImageIO format name for one image in one format; written by `sink`.
-template <typename Sink>
-void write_float_image(ImageFormat format, const FloatImage& image, const std::filesystem::path& shown_as, Sink&& sink) {
-    if (const std::size_t bad = image.non_finite_count(); bad > 0) {
-        throw std::runtime_error(fmt::format("refusing to write {}: {} non-finite values in the render", shown_as.string(), bad));
-    }
-    if (format == ImageFormat::png) {
-        const Rgb8Image rgb8 = to_srgb8(image);
-        sink("png", png_spec(rgb8), rgb8.rgb.data());
-        return;
-    }
-    std::vector<float> rgb(std::size_t{image.width} * image.height * 3);
-    for (std::size_t i = 0; i < rgb.size() / 3; ++i) {
-        for (std::size_t c = 0; c < 3; ++c) rgb[i * 3 + c] = image.rgba[i * 4 + c];
-    }
-    OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3, OIIO::TypeDesc::FLOAT);
-    spec.attribute("oiio:ColorSpace", "Linear");
-    spec.attribute("compression", "zip");
-    // OpenImageIO stamps EXR files with the current time unless DateTime is set; empty suppresses it, so the same
-    // render gives the same bytes (tested).
-    spec.attribute("DateTime", "");
-    sink("openexr", spec, rgb.data());
 }
 
 }  // namespace
@@ -99,24 +49,29 @@ Rgb8Image to_srgb8(const FloatImage& image) {
     return out;
 }
 
-void write_png(const std::filesystem::path& path, const Rgb8Image& image) {
-    write_atomically(path, "png", png_spec(image), image.rgb.data());
-}
-
 void write_png_to(const std::filesystem::path& file, const Rgb8Image& image) {
-    encode(file, "png", png_spec(image), image.rgb.data(), file);
-}
-
-void write_image(const std::filesystem::path& path, const FloatImage& image) {
-    write_float_image(image_format_for(path), image, path, [&](const char* format, const OIIO::ImageSpec& spec, const void* px) {
-        write_atomically(path, format, spec, px);
-    });
+    encode(file, "png", png_spec(image), image.rgb.data());
 }
 
 void write_image_to(const std::filesystem::path& file, ImageFormat format, const FloatImage& image) {
-    write_float_image(format, image, file, [&](const char* name, const OIIO::ImageSpec& spec, const void* px) {
-        encode(file, name, spec, px, file);
-    });
+    if (const std::size_t bad = image.non_finite_count(); bad > 0) {
+        throw std::runtime_error(fmt::format("refusing to write {}: {} non-finite values in the render", file.string(), bad));
+    }
+    if (format == ImageFormat::png) {
+        write_png_to(file, to_srgb8(image));
+        return;
+    }
+    std::vector<float> rgb(std::size_t{image.width} * image.height * 3);
+    for (std::size_t i = 0; i < rgb.size() / 3; ++i) {
+        for (std::size_t c = 0; c < 3; ++c) rgb[i * 3 + c] = image.rgba[i * 4 + c];
+    }
+    OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3, OIIO::TypeDesc::FLOAT);
+    spec.attribute("oiio:ColorSpace", "Linear");
+    spec.attribute("compression", "zip");
+    // OpenImageIO stamps EXR files with the current time unless DateTime is set; empty suppresses it, so the same
+    // render gives the same bytes (tested).
+    spec.attribute("DateTime", "");
+    encode(file, "openexr", spec, rgb.data());
 }
 
 }  // namespace fcomb::render

@@ -1,6 +1,6 @@
-// Writing rendered images through OpenImageIO: PNG as 8-bit sRGB, EXR as 32-bit float linear, chosen by the
-// extension. Written to a temporary file beside the target and renamed into place, so a failed or interrupted
-// write never leaves a half image; an image with NaN or infinity is refused before anything is written.
+// Writing rendered images through OpenImageIO: PNG as 8-bit sRGB, EXR as 32-bit float linear (the format from
+// the output's extension, image_format_for). The writers write one given file; making a run's outputs appear
+// whole and together is the caller's (cli::StagedOutputs).
 #pragma once
 
 #include <filesystem>
@@ -22,11 +22,10 @@ enum class ImageFormat { png, exr };
 // From the extension (.png / .exr, case-insensitive); throws ImageWriteError otherwise.
 ImageFormat image_format_for(const std::filesystem::path& path);
 
-// RGB only (the background is already composited in); alpha is not written.
-void write_image(const std::filesystem::path& path, const FloatImage& image);
-
-// The same encoding written straight to `file` (no temporary, no rename), in `format` whatever file's name: for a
-// caller that stages several outputs and renames them together (cli::StagedOutputs).
+// RGB only (the background is already composited in); alpha is not written. Written straight to `file`, in
+// `format` whatever the file's name: the caller writes to a staged temporary and renames it into place with the
+// run's other outputs (cli::StagedOutputs), which is what keeps a failed run from leaving a half image. A failed
+// encode removes what it began and throws ImageWriteError; NaN or infinity is refused before anything is written.
 void write_image_to(const std::filesystem::path& file, ImageFormat format, const FloatImage& image);
 
 // 8-bit sRGB RGB bytes (rows top first), the PNG's pixel data; also what the contact sheet draws on.
@@ -38,7 +37,6 @@ struct Rgb8Image {
     const uint8_t* at(uint32_t x, uint32_t y) const { return &rgb[(std::size_t{y} * width + x) * 3]; }
 };
 Rgb8Image to_srgb8(const FloatImage& image);
-void write_png(const std::filesystem::path& path, const Rgb8Image& image);
 void write_png_to(const std::filesystem::path& file, const Rgb8Image& image);  // straight to file, as write_image_to
 
 }  // namespace fcomb::render

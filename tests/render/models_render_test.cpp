@@ -55,10 +55,10 @@ TEST_F(ModelsRenderTest, TwoRendersAreBitIdentical) {
     ASSERT_EQ(a.image.rgba.size(), b.image.rgba.size());
     EXPECT_TRUE(std::equal(a.image.rgba.begin(), a.image.rgba.end(), b.image.rgba.begin(),
                            [](float x, float y) { return std::bit_cast<uint32_t>(x) == std::bit_cast<uint32_t>(y); }));
-    write_image(dir / "a.png", a.image);
-    write_image(dir / "b.png", b.image);
-    write_image(dir / "a.exr", a.image);
-    write_image(dir / "b.exr", b.image);
+    write_image_to(dir / "a.png", ImageFormat::png, a.image);
+    write_image_to(dir / "b.png", ImageFormat::png, b.image);
+    write_image_to(dir / "a.exr", ImageFormat::exr, a.image);
+    write_image_to(dir / "b.exr", ImageFormat::exr, b.image);
     const auto bytes = [](const std::filesystem::path& p) {
         std::ifstream in(p, std::ios::binary);
         return std::vector<char>(std::istreambuf_iterator<char>(in), {});
