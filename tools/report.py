@@ -4,7 +4,7 @@
 Usage:
     report.py REPORT_DIR
 
-REPORT_DIR/data/ must hold conform.json and bench.json (and analyze/analyze.json). Writes REPORT_DIR/README.md (the
+REPORT_DIR/data/ must hold catalogue.json, conform.json and bench.json (and analyze/analyze.json). Writes REPORT_DIR/README.md (the
 report page), REPORT_DIR/report.json (the joined table), pareto_<band>.png per n band and scaling_compute.png
 (scaling_render.png too when the benchmark has render timings). Each file goes to a temporary name first and is
 renamed into place. Exit status: 0 success, 2 bad usage or bad input.
@@ -25,18 +25,24 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 PROG = "report"
-# The error of these benchmark kernels is that of another variant: same function, other formulation.
-SAME_FUNCTION = {"f_comb_branch": "f_comb", "f_comb_both": "f_comb", "f_comb_both_u": "f_comb"}
-LABEL = {
-    "blinn_phong": "pow (exact)", "schlick": "Schlick", "spherical_gaussian": "sph. Gaussian", "f_kv": "F_KV",
-    "f_kub": "F_KUB", "f_kub2": "F_KUB2", "f_comb": "F_COMB", "f_comb_branch": "F_COMB (branch)",
-    "f_comb_both": "F_COMB (both sides)", "f_comb_both_u": "F_COMB (both sides, u)", "f_comb_fit": "F_COMB (fits in shader)", "f_comb_minimax": "F_COMB minimax (fcomb)",
-    "f_pieces": "F_PIECES (fcomb)", "f_pieces_indexed": "F_PIECES (indexed load)", "f_kv_f16": "F_KV fp16",
-    "f_kub_f16": "F_KUB fp16", "f_kub2_f16": "F_KUB2 fp16", "f_comb_f16": "F_COMB fp16",
-    "cook_torrance": "Cook-Torrance (Beckmann)", "low_abc": "Löw ABC",
-}
-# Benchmarked beside the lobes but not approximations of cos^n: no conformance error, a cost row of their own.
-PHYSICALLY_BASED = ("cook_torrance", "low_abc")
+# Filled from REPORT_DIR/data/catalogue.json (written by `fcomb report` from fcomb's model catalogue,
+# host/models/catalogue.hpp): each benchmark kernel's label, the function whose error a formulation shares, and
+# which kernels are physically based BRDFs (benchmarked beside the lobes but not approximations of cos^n: no
+# conformance error, a cost row of their own).
+SAME_FUNCTION: dict = {}
+LABEL: dict = {}
+PHYSICALLY_BASED: tuple = ()
+
+
+def read_catalogue(path: str) -> None:
+    global SAME_FUNCTION, LABEL, PHYSICALLY_BASED
+    rows = load(path)
+    try:
+        LABEL = {r["name"]: r["label"] for r in rows}
+        SAME_FUNCTION = {r["name"]: r["same_function_as"] for r in rows if r["same_function_as"]}
+        PHYSICALLY_BASED = tuple(r["name"] for r in rows if r["physically_based"])
+    except (TypeError, KeyError) as e:
+        raise InputError(f"{path}: not fcomb's catalogue ({e})")
 
 
 class InputError(Exception):
@@ -280,6 +286,7 @@ def main(argv) -> int:
     args = ap.parse_args(argv)
     data = os.path.join(args.report_dir, "data")
     try:
+        read_catalogue(os.path.join(data, "catalogue.json"))
         conform = load(os.path.join(data, "conform.json"))
         bench = load(os.path.join(data, "bench.json"))
         analyze_path = os.path.join(data, "analyze", "analyze.json")

@@ -1,6 +1,8 @@
 #include "analysis/error_budget.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -12,9 +14,19 @@
 namespace fcomb {
 
 std::vector<ModelCost> default_model_costs() {
-  return {{Model::blinn_phong, 1.00}, {Model::schlick, 1.10}, {Model::spherical_gaussian, 0.66},
-          {Model::f_kv, 0.40},        {Model::f_kub, 0.52},   {Model::f_kub2, 0.53},
-          {Model::f_comb, 0.66},      {Model::f_comb_minimax, 0.66}};
+  // Compute cost relative to pow of each catalogue kBudget row, from the benchmark (error_budget.hpp).
+  static constexpr std::pair<Model, double> kCost[] = {
+      {Model::blinn_phong, 1.00}, {Model::schlick, 1.10}, {Model::spherical_gaussian, 0.66},
+      {Model::f_kv, 0.40},        {Model::f_kub, 0.52},   {Model::f_kub2, 0.53},
+      {Model::f_comb, 0.66},      {Model::f_comb_minimax, 0.66}};
+  std::vector<ModelCost> out;
+  for (const CatalogueEntry& e : kCatalogue) {
+    if (!e.has(kBudget)) continue;
+    const auto* c = std::find_if(std::begin(kCost), std::end(kCost), [&](const auto& mc) { return mc.first == e.model; });
+    if (c == std::end(kCost)) throw std::logic_error(fmt::format("error budget: no default cost for {}", e.name));
+    out.push_back({c->first, c->second});
+  }
+  return out;
 }
 
 std::vector<ModelCost> model_costs_from_bench(const std::filesystem::path& path) {
@@ -32,7 +44,7 @@ std::vector<ModelCost> model_costs_from_bench(const std::filesystem::path& path)
       if (run.at("distribution") != "coherent") continue;
       for (const auto& k : run.at("kernels")) {
         const auto m = parse_model(k.at("name").get<std::string>());
-        if (m && *m != Model::phong) out.push_back({*m, k.at("ratio_to_pow").at("median").get<double>()});
+        if (m && catalogue_entry(*m).has(kBudget)) out.push_back({*m, k.at("ratio_to_pow").at("median").get<double>()});
       }
     }
   } catch (const nlohmann::json::exception& e) {

@@ -50,14 +50,10 @@ std::vector<double> error_grid(const ModelInstance& m) {
   const double u_max = std::min(n, 40.0);
   for (int i = 0; i <= kU; ++i) grid.push_back(1.0 - (u_max * i / kU) / n);
   for (int i = 0; i <= kAngle; ++i) grid.push_back(std::cos(0.5 * std::numbers::pi * i / kAngle));
-  if (const auto* k = m.cubic()) add_both_sides(grid, k->u_tail, n);
-  if (const auto* p = m.comb()) {
-    add_both_sides(grid, p->u_connect, n);
-    add_both_sides(grid, p->kub2.u_tail, n);
-  }
-  if (const auto* x = m.minimax()) {
-    add_both_sides(grid, x->u_junction, n);
-    add_both_sides(grid, x->u_tail, n);
+  // Both sides of every switch of a host-coefficient lobe, where its largest errors (the jumps) are.
+  if (const LobeShape* s = m.shape()) {
+    if (s->has_head()) add_both_sides(grid, s->u_junction, n);
+    add_both_sides(grid, s->u_tail, n);
   }
   return grid;
 }

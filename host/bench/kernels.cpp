@@ -9,37 +9,50 @@
 namespace fcomb::bench {
 namespace {
 
-constexpr int kEmpty = 100, kFcombBranch = 101, kFcombBoth = 102, kFcombBothU = 103;  // shaders/bench/bench_models.glsl
-constexpr int kPieces = 110, kPiecesIndexed = 111;
+// Formulations that exist only in the benchmark: other spellings of a catalogue row's function, timed beside it
+// (shaders/bench/bench_models.glsl's FCOMB_BENCH_* ids). Each is listed right after the row it spells.
+struct Formulation {
+  std::string_view name, of, label, note;
+  int model_id;
+};
+// clang-format off
+constexpr Formulation kFormulations[] = {
+    {"f_comb_branch", "f_comb", "F_COMB (branch)",           "if epicenter F_KV else F_KUB2 (the paper's form)",  101},
+    {"f_comb_both",   "f_comb", "F_COMB (both sides)",       "both sides evaluated (F_KV in c), result selected", 102},
+    {"f_comb_both_u", "f_comb", "F_COMB (both sides, u)",    "both sides evaluated in u, result selected",        103},
+};
+// clang-format on
+constexpr int kEmpty = 100;
+
+Kernel kernel_of(const CatalogueEntry& e, bool fp16) {
+  Kernel k{std::string(e.name) + (fp16 ? "_f16" : ""), e.glsl_id, fp16, e.model.value_or(Model::blinn_phong),
+           std::string(fp16 ? "float16" : e.note), e.is_pieces(), e.is_brdf()};
+  k.label = std::string(e.label) + (fp16 ? " fp16" : "");
+  return k;
+}
 
 }  // namespace
 
 std::vector<Kernel> all_kernels(bool with_fp16) {
-  using gpu::glsl_model_id;
-  std::vector<Kernel> k = {
-      {"empty", kEmpty, false, Model::f_comb, "loop overhead: returns c"},
-      {"blinn_phong", glsl_model_id(Model::blinn_phong), false, Model::blinn_phong, "exact pow (the ratio's reference)"},
-      {"schlick", glsl_model_id(Model::schlick), false, Model::schlick, ""},
-      {"spherical_gaussian", glsl_model_id(Model::spherical_gaussian), false, Model::spherical_gaussian, ""},
-      {"f_kv", glsl_model_id(Model::f_kv), false, Model::f_kv, ""},
-      {"f_kub", glsl_model_id(Model::f_kub), false, Model::f_kub, ""},
-      {"f_kub2", glsl_model_id(Model::f_kub2), false, Model::f_kub2, ""},
-      {"f_comb", glsl_model_id(Model::f_comb), false, Model::f_comb, "coefficient select, one Horner (the library's form)"},
-      {"f_comb_branch", kFcombBranch, false, Model::f_comb, "if epicenter F_KV else F_KUB2 (the paper's form)"},
-      {"f_comb_both", kFcombBoth, false, Model::f_comb, "both sides evaluated (F_KV in c), result selected"},
-      {"f_comb_both_u", kFcombBothU, false, Model::f_comb, "both sides evaluated in u, result selected"},
-      {"f_comb_fit", gpu::kGlslModelFcombFit, false, Model::f_comb, "coefficients from n in the shader"},
-      {"f_comb_minimax", glsl_model_id(Model::f_comb_minimax), false, Model::f_comb_minimax, "fcomb's minimax fit, F_COMB's code"},
-      {"f_pieces", kPieces, false, Model::f_kub, "k cubic pieces (1e-3), block in registers, coefficients by selects", true},
-      {"f_pieces_indexed", kPiecesIndexed, false, Model::f_kub, "k cubic pieces (1e-3), coeff[i] loaded from the buffer per evaluation", true},
-      {"cook_torrance", gpu::kGlslModelCookTorrance, false, Model::blinn_phong,
-       "physically based: Beckmann D, Schlick F, Cook-Torrance G, from 4 cosines (3 of them c times a factor)", false, true},
-      {"low_abc", gpu::kGlslModelLowAbc, false, Model::blinn_phong,
-       "physically based: Löw ABC S, Schlick F, Cook-Torrance G, from 4 cosines (3 of them c times a factor)", false, true},
-  };
+  std::vector<Kernel> k = {{"empty", kEmpty, false, Model::f_comb, "loop overhead: returns c"}};
+  k.back().label = "empty";
+  for (const CatalogueEntry& e : kCatalogue) {
+    if (!e.has(kBench)) continue;
+    k.push_back(kernel_of(e, false));
+    for (const Formulation& f : kFormulations) {
+      if (f.of != e.name) continue;
+      Kernel alt = kernel_of(e, false);
+      alt.name = f.name;
+      alt.model_id = f.model_id;
+      alt.note = f.note;
+      alt.label = f.label;
+      alt.same_function_as = std::string(e.name);
+      k.push_back(std::move(alt));
+    }
+  }
   if (with_fp16) {
-    for (Model m : {Model::f_kv, Model::f_kub, Model::f_kub2, Model::f_comb}) {
-      k.push_back({std::string(to_string(m)) + "_f16", glsl_model_id(m), true, m, "float16"});
+    for (const CatalogueEntry& e : kCatalogue) {
+      if (e.has(kBench) && e.has(kFloat16)) k.push_back(kernel_of(e, true));
     }
   }
   return k;

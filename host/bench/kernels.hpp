@@ -18,6 +18,8 @@ struct Kernel {
   std::string note;     // what the row means
   bool pieces = false;  // F_PIECES: reads an FcombPieces block (throughput_pieces.comp) fitted at 1e-3
   bool brdf = false;    // Cook-Torrance / Löw ABC: a BRDF of four cosines (brdf_bench_block), not a lobe of c
+  std::string label;    // for tables and plots (the catalogue's, "fp16" appended)
+  std::string same_function_as;  // a formulation of that row's function: its error is that row's
 };
 
 // The factors that make the BRDF kernels' N.L, N.V, V.H from c (shaders/bench/bench_models.glsl): N.H = c,
@@ -31,7 +33,8 @@ gpu::LobeParams brdf_bench_block(int model_id, double n);
 // What that kernel computes for one c, in double from the block's float values (the smoke test's reference).
 double brdf_bench_reference(int model_id, float c, const gpu::LobeParams& block);
 
-// "empty" first (the loop-overhead baseline), then "blinn_phong" (the reference for ratios), then the rest.
+// "empty" first (the loop-overhead baseline), then the catalogue's kBench rows in its order ("blinn_phong" first,
+// the reference for ratios), each followed by the benchmark's own formulations of it, then the float16 rows.
 // Phong is the same function as Blinn-Phong on another cosine, so it is not benchmarked separately.
 std::vector<Kernel> all_kernels(bool with_fp16);
 std::optional<Kernel> find_kernel(const std::string& name);

@@ -11,6 +11,9 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "bench/kernels.hpp"
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
@@ -101,6 +104,13 @@ int run(const ReportOptions& o) {
     args.insert(args.end(), device.begin(), device.end());
     if (run_child(args, data / "bench.log") != 0) throw OutputError("fcomb bench failed (see bench.log)");
   }
+  // The report's labels and groupings are the catalogue's: the script reads them instead of keeping a copy.
+  nlohmann::json catalogue = nlohmann::json::array();
+  for (const bench::Kernel& k : bench::all_kernels(true)) {
+    catalogue.push_back(
+        {{"name", k.name}, {"label", k.label}, {"same_function_as", k.same_function_as}, {"physically_based", k.brdf}});
+  }
+  write_file_atomically(data / "catalogue.json", catalogue.dump(1) + "\n");
   const int rc = run_child({o.python, script, out.string()}, data / "report.log");
   if (rc != 0) throw OutputError(fmt::format("tools/report.py failed with {} (see {})", rc, (data / "report.log").string()));
   std::printf("report: %s/README.md\n", out.string().c_str());

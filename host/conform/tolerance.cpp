@@ -10,6 +10,7 @@
 #include "models/low_abc.hpp"
 #include "models/f_kub2.hpp"
 #include "models/f_kv.hpp"
+#include "models/lobe_shape.hpp"
 #include "models/lobe_variable.hpp"
 
 namespace fcomb::conform {
@@ -54,14 +55,20 @@ double fit_coefficient_terms(double n, double t) {
   return total;
 }
 
-// F_COMB's F_KV side in u: c (1 - 0.786 u) = 1 - (0.786 + 1/n) u + (0.786/n) u^2.
-std::array<double, 4> epicenter_coefficients(double n) { return {1.0, -(kFkvSlope + 1.0 / n), kFkvSlope / n, 0.0}; }
-
 // The tolerance of the reference at cosine c (already clamped to [0, 1]) with value `value`.
 double tolerance_at(const Variant& v, const ModelInstance& ref, double c, double value) {
   const double U = ulp(v.precision), n = ref.n(), u = lobe_u(c, n);
   const double floor = underflow_floor(v.precision);
-  switch (v.reference) {
+  if (const LobeShape* s = ref.shape()) {
+    // Every host-coefficient lobe: the cubic that applies at u, plus, for the in-shader fits, what computing its
+    // coefficients from n costs (the head's F_KV coefficients: 1 + 0.786 n t, 2 ULP each).
+    const bool head = s->has_head() && u <= s->u_junction;
+    const double extra = !v.paper_fit_in_shader ? 0.0
+                         : head                 ? 6.0 * (1.0 + kFkvSlope * n * (u / n) * 2.0)
+                                                : fit_coefficient_terms(n, u / n);
+    return cubic_bound(s->piece_at(u), u, U, extra) + floor;
+  }
+  switch (*v.reference) {
     case Model::blinn_phong:
     case Model::phong: {
       if (c <= 0.0) return floor;
@@ -86,71 +93,36 @@ double tolerance_at(const Variant& v, const ModelInstance& ref, double c, double
     }
     case Model::f_kub:
     case Model::f_kub2:
-      return cubic_bound(ref.cubic()->b, u, U, 0.0) + floor;
-    case Model::f_comb: {
-      const FcombParameters& p = *ref.comb();
-      const bool head = u <= p.u_connect;
-      const auto b = head ? epicenter_coefficients(n) : p.kub2.b;
-      const double extra = v.paper_fit_in_shader && !head ? fit_coefficient_terms(n, u / n)
-                           : v.paper_fit_in_shader        ? 6.0 * (1.0 + kFkvSlope * n * (u / n) * 2.0)
-                                                          : 0.0;
-      return cubic_bound(b, u, U, extra) + floor;
-    }
-    case Model::f_comb_minimax: {
-      const MinimaxFcomb& x = *ref.minimax();
-      const std::array<double, 4> head{x.q[0], x.q[1], x.q[2], 0.0};
-      return cubic_bound(u <= x.u_junction ? head : x.b, u, U, 0.0) + floor;
-    }
+    case Model::f_comb:
+    case Model::f_comb_minimax: break;  // shaped: above
   }
   return floor;
 }
 
 // A branch of the reference's piecewise definition: where it switches (in u), how much relative rounding that
 // threshold carries on the GPU (host-computed: stored in the precision, half an ULP; in-shader fits: computed
-// through sqrt and a division, 32 ULP by the same op counting), and the value of the other side at c.
+// through sqrt and a division, 32 ULP by the same op counting), and which switch it is.
 struct Branch {
   double u_threshold;
   double rel;
-  double (*other_side)(const ModelInstance&, double c, bool below);
+  enum class Kind { junction, tail } kind;
 };
 
-double cubic_of(const CubicCoefficients& k, double c, bool below) {
-  // below the threshold the reference uses the cubic, so the other side is the cut (0), and vice versa
-  return below ? 0.0 : std::clamp(cubic_u_form(k, lobe_u(c, k.n)), 0.0, 1.0);
-}
-double tail_other(const ModelInstance& m, double c, bool below) {
-  return cubic_of(m.cubic() ? *m.cubic() : m.comb()->kub2, c, below);
-}
-double junction_other(const ModelInstance& m, double c, bool below) {
-  const FcombParameters& p = *m.comb();
-  return below ? std::clamp(cubic_u_form(p.kub2, lobe_u(c, p.n)), 0.0, 1.0) : f_kv(c, p.n);
+// The value of the other side of a branch at c: below the threshold the reference uses the head (junction) or
+// the tail cubic (tail), so the other side is the tail cubic or the cut's 0, and vice versa.
+double other_side(const LobeShape& s, Branch::Kind kind, double c, bool below) {
+  const double u = lobe_u(c, s.n);
+  const auto clamped = [u](const std::array<double, 4>& p) { return std::clamp(lobe_polynomial(p, u), 0.0, 1.0); };
+  if (kind == Branch::Kind::junction) return below ? clamped(s.tail) : clamped(s.head);
+  return below ? 0.0 : clamped(s.tail);
 }
 
-double minimax_tail_other(const ModelInstance& m, double c, bool below) {
-  const MinimaxFcomb& x = *m.minimax();
-  const double u = lobe_u(c, x.n);
-  return below ? 0.0 : std::clamp(((x.b[3] * u + x.b[2]) * u + x.b[1]) * u + x.b[0], 0.0, 1.0);
-}
-double minimax_junction_other(const ModelInstance& m, double c, bool below) {
-  const MinimaxFcomb& x = *m.minimax();
-  const double u = lobe_u(c, x.n);
-  return below ? std::clamp(((x.b[3] * u + x.b[2]) * u + x.b[1]) * u + x.b[0], 0.0, 1.0)
-               : std::clamp((x.q[2] * u + x.q[1]) * u + x.q[0], 0.0, 1.0);
-}
-
-std::vector<Branch> branches(const Variant& v, const ModelInstance& ref) {
+std::vector<Branch> branches(const Variant& v, const LobeShape& s) {
   const double U = ulp(v.precision);
   const double rel = v.paper_fit_in_shader ? 32.0 * U : 0.5 * U;
   std::vector<Branch> out;
-  if (const auto* k = ref.cubic()) out.push_back({k->u_tail, rel, tail_other});
-  if (const auto* p = ref.comb()) {
-    out.push_back({p->u_connect, rel, junction_other});
-    out.push_back({p->kub2.u_tail, rel, tail_other});
-  }
-  if (const auto* x = ref.minimax()) {
-    out.push_back({x->u_junction, rel, minimax_junction_other});
-    out.push_back({x->u_tail, rel, minimax_tail_other});
-  }
+  if (s.has_head()) out.push_back({s.u_junction, rel, Branch::Kind::junction});
+  out.push_back({s.u_tail, rel, Branch::Kind::tail});
   return out;
 }
 
@@ -222,12 +194,13 @@ std::vector<Expected> expected_values(const Variant& v, const ModelInstance& ref
   // A denormal input may be flushed to 0 (fp32 c, or t in float16).
   if (std::fpclassify(x) == FP_SUBNORMAL) add(v.precision == Precision::fp32 ? 0.0 : 1.0);
   const double n = ref.n(), cc = clamp_cosine(c), u = lobe_u(cc, n), U = ulp(v.precision);
-  for (const Branch& b : branches(v, ref)) {
+  const LobeShape* shape = ref.shape();
+  for (const Branch& b : shape ? branches(v, *shape) : std::vector<Branch>{}) {
     // The GPU's u carries 2 ULP (3 with float16's rounding of n), the threshold b.rel: within that, the GPU
     // may take either side, so the other side's value at the same c is also correct.
     const double slack = 3.0 * U * u + b.rel * b.u_threshold;
     if (std::abs(u - b.u_threshold) <= slack) {
-      const double value = b.other_side(ref, cc, u <= b.u_threshold);
+      const double value = other_side(*shape, b.kind, cc, u <= b.u_threshold);
       out.push_back({value, tolerance_at(v, ref, cc, value)});
     }
   }

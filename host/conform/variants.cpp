@@ -7,19 +7,30 @@
 
 namespace fcomb::conform {
 
+namespace {
+
+Block block_of(const CatalogueEntry& e) { return e.is_pieces() ? Block::pieces : e.is_brdf() ? Block::brdf : Block::lobe; }
+
+// The specialization constant: the GLSL id, except for F_PIECES, whose kernel (evaluate_pieces.comp) selects
+// its entry point with it: 0 fcomb_f_pieces, 1 index + fcomb_f_pieces_at from the buffer.
+int kernel_selector(const CatalogueEntry& e) {
+  if (e.is_pieces()) return e.evaluator == Evaluator::pieces_indexed ? 1 : 0;
+  return e.glsl_id;
+}
+
+}  // namespace
+
 std::vector<Variant> all_variants(bool with_fp16) {
   std::vector<Variant> v;
-  for (Model m : kAllModels) v.push_back({std::string(to_string(m)), gpu::glsl_model_id(m), Precision::fp32, m});
-  v.push_back({"f_comb_fit", gpu::kGlslModelFcombFit, Precision::fp32, Model::f_comb, true});
-  // glsl_model: evaluate_pieces.comp's entry point (0 fcomb_f_pieces, 1 index + fcomb_f_pieces_at from the buffer).
-  v.push_back({"f_pieces", 0, Precision::fp32, Model::f_kub, false, Block::pieces});
-  v.push_back({"f_pieces_indexed", 1, Precision::fp32, Model::f_kub, false, Block::pieces});
-  // The physically based BRDFs (not lobes of c): their own kernel, evaluate_brdf.comp, and cosine 4-tuples.
-  v.push_back({"cook_torrance", gpu::kGlslModelCookTorrance, Precision::fp32, Model::f_kub, false, Block::brdf});
-  v.push_back({"low_abc", gpu::kGlslModelLowAbc, Precision::fp32, Model::f_kub, false, Block::brdf});
+  for (const CatalogueEntry& e : kCatalogue) {
+    if (!e.has(kConform)) continue;
+    v.push_back({std::string(e.name), kernel_selector(e), Precision::fp32, e.model,
+                 e.evaluator == Evaluator::lobe_fit_in_shader, block_of(e)});
+  }
   if (with_fp16) {
-    for (Model m : {Model::f_kv, Model::f_kub, Model::f_kub2, Model::f_comb, Model::f_comb_minimax}) {
-      v.push_back({std::string(to_string(m)) + "_f16", gpu::glsl_model_id(m), Precision::fp16, m});
+    for (const CatalogueEntry& e : kCatalogue) {
+      if (!e.has(kFloat16)) continue;
+      v.push_back({std::string(e.name) + "_f16", e.glsl_id, Precision::fp16, e.model, false, block_of(e)});
     }
   }
   return v;
@@ -37,8 +48,9 @@ std::optional<ModelInstance> reference_instance(const Variant& v, double n, Coef
     if (v.paper_fit_in_shader) {
       return ModelInstance(Model::f_comb, std::clamp(n, kPaperFitMinN, kPaperFitMaxN), CoeffSource::paper_fit);
     }
-    if (!supports_source(v.reference, source)) source = CoeffSource::exact;
-    return ModelInstance(v.reference, n, source);
+    if (!v.reference) return std::nullopt;  // F_PIECES and the BRDFs have references of their own
+    if (!supports_source(*v.reference, source)) source = CoeffSource::exact;
+    return ModelInstance(*v.reference, n, source);
   } catch (const DomainError&) {
     return std::nullopt;
   }

@@ -16,6 +16,7 @@ enum class Precision { fp32, fp16 };
 // (evaluate_brdf.comp: Cook-Torrance and Low ABC, FcombLobe's cubic holding (alpha^2, F0) or (A, B, C, F0), inputs
 // the cosine 4-tuples (N.L, N.V, N.H, V.H) of conform::brdf_tuples instead of single cosines).
 enum class Block { lobe, pieces, brdf };
+// Variants are the catalogue's kConform rows (fp32) and kFloat16 rows (fp16, named <name>_f16), in its order.
 
 // F_PIECES' conformance fits: fit_cubic_pieces at this target for each grid n.
 inline constexpr double kPiecesConformTarget = 1e-3;
@@ -24,9 +25,9 @@ struct Variant {
   std::string name;  // "f_comb", "f_comb_fit", "f_comb_f16", ...
   int glsl_model;    // FCOMB_MODEL_* passed as the shader's specialization constant (Block::pieces: the entry point)
   Precision precision;
-  Model reference;   // the C++ model the result is compared with (Block::pieces: unused, f_kub; the reference is
-                     // the F_PIECES fit, fcomb::cubic_pieces; Block::brdf: unused, f_kub; the reference is
-                     // fcomb::cook_torrance or fcomb::low_abc by glsl_model)
+  std::optional<Model> reference;  // the C++ lobe the result is compared with; none for Block::pieces (the
+                                  // reference is the F_PIECES fit, fcomb::cubic_pieces) and Block::brdf
+                                  // (fcomb::cook_torrance or fcomb::low_abc by glsl_model)
   bool paper_fit_in_shader = false;  // coefficients computed in the shader from n (paper fits, n clamped to [5, 256])
   Block block = Block::lobe;
 };

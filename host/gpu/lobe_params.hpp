@@ -20,17 +20,15 @@ static_assert(offsetof(LobeParams, epicenter) == 16);
 static_assert(offsetof(LobeParams, shape) == 32);
 static_assert(sizeof(LobeParams) == 48);
 
-// The block for one instance. Models without coefficients only fill shape.x = n; F_KUB/F_KUB2 have
-// u_connect = -1 (never true); the minimax F_COMB fills it as F_COMB (its quadratic as the epicenter). Conversion to float rounds each value to nearest.
+// The block for one instance: its LobeShape (head as epicenter, tail as cubic, (n, u_tail, u_junction) as shape).
+// Models without coefficients only fill shape.x = n; F_KUB/F_KUB2 have u_junction = -1 (never true). Conversion to
+// float rounds each value to nearest.
 LobeParams lobe_params(const ModelInstance& m);
 
-// The GLSL model id (FCOMB_MODEL_* in lobe.glsl): fcomb::Model's order up to F_COMB (7), then the in-shader
-// fits variant (8, no Model of its own) and the minimax F_COMB (9).
-inline constexpr int kGlslModelFcombFit = 8;
-inline int glsl_model_id(Model m) { return m == Model::f_comb_minimax ? 9 : static_cast<int>(m); }
-// The physically based BRDFs (#define FCOMB_MODEL_COOK_TORRANCE / _LOW_ABC in shaders/include/fcomb/
-// cook_torrance.glsl, low_abc.glsl): no Model of their own, their parameters are not a lobe's.
-inline constexpr int kGlslModelCookTorrance = 20;
-inline constexpr int kGlslModelLowAbc = 21;
+// The GLSL model id (FCOMB_MODEL_* in shaders/include/fcomb/), the catalogue row's.
+constexpr int glsl_model_id(Model m) { return catalogue_entry(m).glsl_id; }
+inline constexpr int kGlslModelFcombFit = find_catalogue_entry("f_comb_fit")->glsl_id;
+inline constexpr int kGlslModelCookTorrance = find_catalogue_entry("cook_torrance")->glsl_id;
+inline constexpr int kGlslModelLowAbc = find_catalogue_entry("low_abc")->glsl_id;
 
 }  // namespace fcomb::gpu

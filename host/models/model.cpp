@@ -12,37 +12,42 @@
 #include "spherical_gaussian.hpp"
 
 namespace fcomb {
+namespace {
 
-std::string_view to_string(Model m) {
-  switch (m) {
-    case Model::blinn_phong: return "blinn_phong";
-    case Model::phong: return "phong";
-    case Model::schlick: return "schlick";
-    case Model::spherical_gaussian: return "spherical_gaussian";
-    case Model::f_kv: return "f_kv";
-    case Model::f_kub: return "f_kub";
-    case Model::f_kub2: return "f_kub2";
-    case Model::f_comb: return "f_comb";
-    case Model::f_comb_minimax: return "f_comb_minimax";
-  }
-  return "?";
+LobeShape single_cubic_shape(const CubicCoefficients& k) {
+  LobeShape s;
+  s.n = k.n;
+  s.head = s.tail = k.b;
+  s.u_junction = -1.0;
+  s.u_tail = k.u_tail;
+  return s;
 }
+
+// F_KV in u: c (1 - 0.786 u) with c = 1 - u/n is 1 - (0.786 + 1/n) u + (0.786/n) u^2, exactly.
+LobeShape f_comb_shape(const FcombParameters& p) {
+  LobeShape s = single_cubic_shape(p.kub2);
+  s.head = {1.0, -(kFkvSlope + 1.0 / p.n), kFkvSlope / p.n, 0.0};
+  s.u_junction = p.u_connect;
+  return s;
+}
+
+LobeShape minimax_fcomb_shape(const MinimaxFcomb& x) {
+  LobeShape s;
+  s.n = x.n;
+  s.head = {x.q[0], x.q[1], x.q[2], 0.0};
+  s.tail = x.b;
+  s.u_junction = x.u_junction;
+  s.u_tail = x.u_tail;
+  return s;
+}
+
+}  // namespace
 
 std::optional<Model> parse_model(std::string_view s) {
   for (Model m : kAllModels) {
     if (s == to_string(m)) return m;
   }
   return std::nullopt;
-}
-
-bool has_coefficients(Model m) {
-  return m == Model::f_kub || m == Model::f_kub2 || m == Model::f_comb || m == Model::f_comb_minimax;
-}
-
-bool supports_source(Model m, CoeffSource source) {
-  if (!has_coefficients(m) || m == Model::f_comb_minimax) return source == CoeffSource::exact;
-  if (source == CoeffSource::paper_fit) return m != Model::f_kub;
-  return true;
 }
 
 ModelInstance::ModelInstance(Model model, double n, CoeffSource source, std::optional<ConnectSource> connect)
@@ -52,14 +57,36 @@ ModelInstance::ModelInstance(Model model, double n, CoeffSource source, std::opt
   }
   require_shininess(n, kMinShininess, kMaxShininess, std::string(to_string(model)));
   switch (model) {
-    case Model::f_kub: params_ = f_kub_coefficients(n, source); break;
-    case Model::f_kub2: params_ = f_kub2_coefficients(n, source); break;
-    case Model::f_comb: params_ = f_comb_parameters(n, source, connect.value_or(default_connect_source(source))); break;
-    // The table (5e-8 from the direct fit, no fitting at load) where it reaches, the direct fit below n = 5.
-    case Model::f_comb_minimax:
-      params_ = n >= kMinimaxTableMinN ? minimax_fcomb_from_table(n) : fit_minimax_fcomb(n);
+    case Model::blinn_phong:
+    case Model::phong:
+    case Model::schlick:
+    case Model::spherical_gaussian:
+    case Model::f_kv: break;  // closed forms of (c, n): nothing to compute
+    case Model::f_kub: {
+      const auto k = f_kub_coefficients(n, source);
+      params_ = k;
+      shape_ = single_cubic_shape(k);
       break;
-    default: break;
+    }
+    case Model::f_kub2: {
+      const auto k = f_kub2_coefficients(n, source);
+      params_ = k;
+      shape_ = single_cubic_shape(k);
+      break;
+    }
+    case Model::f_comb: {
+      const auto p = f_comb_parameters(n, source, connect.value_or(default_connect_source(source)));
+      params_ = p;
+      shape_ = f_comb_shape(p);
+      break;
+    }
+    case Model::f_comb_minimax: {
+      // The table (5e-8 from the direct fit, no fitting at load) where it reaches, the direct fit below n = 5.
+      const auto x = n >= kMinimaxTableMinN ? minimax_fcomb_from_table(n) : fit_minimax_fcomb(n);
+      params_ = x;
+      shape_ = minimax_fcomb_shape(x);
+      break;
+    }
   }
 }
 
@@ -75,7 +102,7 @@ double ModelInstance::operator()(double c) const {
     case Model::f_comb: return f_comb(c, std::get<FcombParameters>(params_));
     case Model::f_comb_minimax: return minimax_fcomb(c, std::get<MinimaxFcomb>(params_));
   }
-  return 0.0;
+  return 0.0;  // unreachable: -Werror=switch keeps every Model above
 }
 
 }  // namespace fcomb

@@ -1,4 +1,5 @@
-// The catalogue of lobe models: names shared with the GLSL, and one evaluable instance per (model, n, source).
+// One evaluable lobe per (model, n, source), its coefficients resolved. The list of models, their names and
+// what each takes part in are the catalogue's (catalogue.hpp).
 #pragma once
 
 #include <array>
@@ -6,27 +7,23 @@
 #include <string_view>
 #include <variant>
 
+#include "catalogue.hpp"
 #include "coeff_source.hpp"
 #include "cubic.hpp"
 #include "f_comb.hpp"
 #include "f_comb_minimax.hpp"
+#include "lobe_shape.hpp"
 
 namespace fcomb {
 
-enum class Model { blinn_phong, phong, schlick, spherical_gaussian, f_kv, f_kub, f_kub2, f_comb, f_comb_minimax };
-
-inline constexpr std::array<Model, 9> kAllModels{Model::blinn_phong, Model::phong,  Model::schlick,
-                                                 Model::spherical_gaussian, Model::f_kv, Model::f_kub,
-                                                 Model::f_kub2, Model::f_comb, Model::f_comb_minimax};
-
-// snake_case name, equal to the GLSL function name: "f_comb", "blinn_phong", ...
-std::string_view to_string(Model m);
+// snake_case name, equal to the GLSL function name: "f_comb", "blinn_phong", ... (the catalogue row's).
+constexpr std::string_view to_string(Model m) { return catalogue_entry(m).name; }
 std::optional<Model> parse_model(std::string_view s);
 // Whether the model takes host-computed coefficients (and so a CoeffSource).
-bool has_coefficients(Model m);
+constexpr bool has_coefficients(Model m) { return catalogue_entry(m).sources != 0; }
 // Whether `source` applies to `m` at all (paper_fit exists only for F_KUB2 and F_COMB; the minimax F_COMB is
-// fcomb's own fit and has only `exact`).
-bool supports_source(Model m, CoeffSource source);
+// fcomb's own fit and has only `exact`; models without coefficients take `exact`).
+constexpr bool supports_source(Model m, CoeffSource source) { return catalogue_entry(m).takes_source(source); }
 
 // One model at one shininess with its coefficients resolved; evaluate with operator().
 class ModelInstance {
@@ -43,12 +40,15 @@ class ModelInstance {
   const CubicCoefficients* cubic() const { return std::get_if<CubicCoefficients>(&params_); }
   const FcombParameters* comb() const { return std::get_if<FcombParameters>(&params_); }
   const MinimaxFcomb* minimax() const { return std::get_if<MinimaxFcomb>(&params_); }
+  // The head/tail/junction/cut description of a host-coefficient lobe; nullptr for models without coefficients.
+  const LobeShape* shape() const { return shape_ ? &*shape_ : nullptr; }
 
  private:
   Model model_;
   double n_;
   CoeffSource source_;
   std::variant<std::monostate, CubicCoefficients, FcombParameters, MinimaxFcomb> params_;
+  std::optional<LobeShape> shape_;
 };
 
 }  // namespace fcomb

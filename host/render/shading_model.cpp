@@ -11,10 +11,15 @@ namespace fcomb::render {
 
 std::vector<ShadingModel> all_shading_models() {
     std::vector<ShadingModel> out;
-    for (Model m : kAllModels) out.push_back({std::string(to_string(m)), gpu::glsl_model_id(m), m, false});
-    out.push_back({"f_comb_fit", gpu::kGlslModelFcombFit, Model::f_comb, true});
-    out.push_back({"cook_torrance", kGlslModelCookTorrance, Model::blinn_phong, false, ShadingModel::Brdf::cook_torrance});
-    out.push_back({"low_abc", kGlslModelLowAbc, Model::blinn_phong, false, ShadingModel::Brdf::low_abc});
+    for (const CatalogueEntry& e : kCatalogue) {
+        if (!e.has(kRender)) continue;
+        ShadingModel m{std::string(e.name), e.glsl_id, e.model.value_or(Model::blinn_phong),
+                       e.evaluator == Evaluator::lobe_fit_in_shader};
+        // The BRDFs take their n from the material's lobe, so their reference is exact Blinn-Phong at that n.
+        if (e.evaluator == Evaluator::cook_torrance) m.brdf = ShadingModel::Brdf::cook_torrance;
+        if (e.evaluator == Evaluator::low_abc) m.brdf = ShadingModel::Brdf::low_abc;
+        out.push_back(std::move(m));
+    }
     return out;
 }
 

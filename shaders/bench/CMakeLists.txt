@@ -7,8 +7,11 @@ fcomb_add_spirv(fcomb_bench_kernels_spirv FCOMB_BENCH_SPV
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv
 )
 
-# Op counts: the model is a compile-time constant and glslc -O folds everything else away.
-set(FCOMB_OPCOUNT_MODELS 0 1 2 3 4 5 6 7 8 9 20 21 100 101 102 103 110 111 CACHE INTERNAL "model ids with op-count kernels")
+# Op counts: the model is a compile-time constant and glslc -O folds everything else away. One kernel per GLSL
+# model or bench id (the #defines; cmake/GlslModelIds.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/GlslModelIds.cmake)
+file(GLOB fcomb_glsl_library CONFIGURE_DEPENDS ${FCOMB_GLSL_INCLUDE_DIR}/fcomb/*.glsl)
+fcomb_glsl_model_ids(FCOMB_OPCOUNT_MODELS ${fcomb_glsl_library} ${CMAKE_CURRENT_SOURCE_DIR}/bench_models.glsl)
 foreach(id IN LISTS FCOMB_OPCOUNT_MODELS)
   set(spv ${CMAKE_CURRENT_BINARY_DIR}/spirv/opcount_${id}.spv)
   add_custom_command(

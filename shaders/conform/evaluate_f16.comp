@@ -16,16 +16,7 @@ layout(push_constant) uniform Grid {
   uint lobe_count;
 } grid;
 
-float16_t evaluate(float16_t t, FcombLobe16 lobe) {
-  switch (FCOMB_MODEL) {
-    case FCOMB_MODEL_F_KV: return fcomb_f_kv_f16(t, lobe.shape.x);
-    case FCOMB_MODEL_F_KUB: return fcomb_f_kub_f16(t, lobe);
-    case FCOMB_MODEL_F_KUB2: return fcomb_f_kub2_f16(t, lobe);
-    case FCOMB_MODEL_F_COMB: return fcomb_f_comb_f16(t, lobe);
-    case FCOMB_MODEL_F_COMB_MINIMAX: return fcomb_f_comb_f16(t, lobe);
-  }
-  return float16_t(0.0);
-}
+float16_t evaluate(float16_t t, FcombLobe16 lobe) { return fcomb_specular_f16(FCOMB_MODEL, t, lobe, float16_t(0.0)); }
 
 void main() {
   uint i = gl_GlobalInvocationID.x;

@@ -61,4 +61,18 @@ float16_t fcomb_f_comb_f16(float16_t t, FcombLobe16 lobe) {
   return fcomb_cubic_lobe_f16(u, k, lobe.shape.y);
 }
 
+// The float16 model by GLSL id (the catalogue's kFloat16 rows), shared by the conformance and throughput
+// kernels; with a constant id the switch folds away. The minimax F_COMB is F_COMB's code on its own block.
+// Other ids: the caller's `fallback`. Cost: the model's.
+float16_t fcomb_specular_f16(int model, float16_t t, FcombLobe16 lobe, float16_t fallback) {
+  switch (model) {
+    case FCOMB_MODEL_F_KV: return fcomb_f_kv_f16(t, lobe.shape.x);
+    case FCOMB_MODEL_F_KUB: return fcomb_f_kub_f16(t, lobe);
+    case FCOMB_MODEL_F_KUB2: return fcomb_f_kub2_f16(t, lobe);
+    case FCOMB_MODEL_F_COMB: return fcomb_f_comb_f16(t, lobe);
+    case FCOMB_MODEL_F_COMB_MINIMAX: return fcomb_f_comb_f16(t, lobe);
+  }
+  return fallback;
+}
+
 #endif  // FCOMB_F16_GLSL

@@ -4,7 +4,8 @@
 #ifndef FCOMB_LOBE_GLSL
 #define FCOMB_LOBE_GLSL
 
-// Model ids: fcomb::gpu::glsl_model_id in host/gpu/lobe_params.hpp (tests/glsl/glsl_ids_test.cpp checks them).
+// Model ids: the catalogue's (host/models/catalogue.hpp, one row per id; tests/glsl/glsl_ids_test.cpp checks
+// both ways, and CMake reads the op-count kernels' ids from these #defines).
 #define FCOMB_MODEL_BLINN_PHONG 0
 #define FCOMB_MODEL_PHONG 1
 #define FCOMB_MODEL_SCHLICK 2
