@@ -65,7 +65,9 @@ bool Presenter::present(const render::Rgb8Image& frame, render::Rgb8Image* read_
     if (frame.width != e.width || frame.height != e.height) {
         throw vk::Error("Presenter: the frame is not the swapchain's size");
     }
-    if (read_back && !readback_) throw vk::Error("Presenter: this surface does not allow reading swapchain images");
+    if (read_back && !readback_) {
+        throw vk::UnsupportedError("Presenter: this surface does not allow reading swapchain images");
+    }
 
     // The previous copy must be done before `acquired_` is signalled again (its wait has then executed) and before
     // the staging buffer is rewritten.

@@ -21,8 +21,8 @@ namespace fcomb::view {
 
 class Presenter {
 public:
-    // `device` and `surface` must outlive the presenter. Throws vk::Error when the surface cannot take transfer
-    // writes or offers no 8-bit BGRA/RGBA format.
+    // `device` and `surface` must outlive the presenter. Throws vk::UnsupportedError when the surface cannot take
+    // transfer writes or offers no 8-bit BGRA/RGBA format.
     Presenter(const vk::Device& device, const vk::Surface& surface, VkExtent2D wanted);
     ~Presenter();
 

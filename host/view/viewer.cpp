@@ -41,7 +41,8 @@ ViewerResult run_viewer(Window& window, const vk::Device& device, const vk::Surf
     OrbitCamera camera(scene, o.frame.camera, o.frame.width, o.frame.height);
     Presenter presenter(device, surface, {o.frame.width, o.frame.height});
     if (o.read_back && !presenter.can_read_back()) {
-        throw vk::Error("this surface does not allow reading swapchain images back (no TRANSFER_SRC usage)");
+        throw vk::UnsupportedError(
+            "this surface does not allow reading swapchain images back (no TRANSFER_SRC usage)");
     }
     std::unique_ptr<render::Renderer> renderer = make_renderer(device, scene, presenter.extent(), o.samples);
     camera.resize(presenter.extent().width, presenter.extent().height);

@@ -41,7 +41,7 @@ struct ViewerResult {
     std::optional<render::Rgb8Image> last_presented;  // with read_back: the last image, read from the swapchain
 };
 
-// `device` must present to `surface` (checked: vk::Error otherwise). Throws render::InputError /
+// `device` must present to `surface` (checked: vk::UnsupportedError otherwise). Throws render::InputError /
 // fcomb::DomainError for options `render` would refuse too.
 ViewerResult run_viewer(Window& window, const vk::Device& device, const vk::Surface& surface,
                         const render::Scene& scene, const ViewerOptions& options);

@@ -22,7 +22,7 @@ std::string format_list(const std::vector<VkSurfaceFormatKHR>& formats) {
 Swapchain::Swapchain(const Device& device, const Surface& surface, const SwapchainDesc& desc, const Swapchain* old)
     : device_(device.handle()), queue_(device.queue()) {
     if (!surface.supported_by(device)) {
-        throw Error("device '" + device.info().name + "' cannot present to this window's surface");
+        throw UnsupportedError("device '" + device.info().name + "' cannot present to this window's surface");
     }
     const VkSurfaceCapabilitiesKHR caps = surface.capabilities(device);
     if (caps.currentExtent.width != UINT32_MAX) {
@@ -32,11 +32,12 @@ Swapchain::Swapchain(const Device& device, const Surface& surface, const Swapcha
         extent_.height = std::clamp(desc.extent.height, caps.minImageExtent.height, caps.maxImageExtent.height);
     }
     if (extent_.width == 0 || extent_.height == 0) {
-        throw Error("Swapchain: the surface has no area (minimised window)");
+        throw UnsupportedError("Swapchain: the surface has no area (minimised window)");
     }
     if ((caps.supportedUsageFlags & desc.required_usage) != desc.required_usage) {
-        throw Error("Swapchain: the surface does not allow the image usage this needs (supported usage flags " +
-                    std::to_string(caps.supportedUsageFlags) + ")");
+        throw UnsupportedError(
+            "Swapchain: the surface does not allow the image usage this needs (supported usage flags " +
+            std::to_string(caps.supportedUsageFlags) + ")");
     }
     usage_ = desc.required_usage | (desc.optional_usage & caps.supportedUsageFlags);
 
@@ -51,8 +52,9 @@ Swapchain::Swapchain(const Device& device, const Surface& surface, const Swapcha
         }
     }
     if (format_ == VK_FORMAT_UNDEFINED) {
-        throw Error("Swapchain: none of the wanted formats is offered by the surface (offered format/colour space: " +
-                    format_list(formats) + ")");
+        throw UnsupportedError(
+            "Swapchain: none of the wanted formats is offered by the surface (offered format/colour space: " +
+            format_list(formats) + ")");
     }
 
     const auto modes = surface.present_modes(device);
