@@ -105,6 +105,7 @@ add_executable(fcomb
   cli/cmd_compare.cpp
   cli/render_setup.cpp
   cli/vulkan_session.cpp
+  cli/exit_codes.cpp
 )
 target_link_libraries(fcomb PRIVATE fcomb_analysis fcomb_conform fcomb_render_cli fcomb_outputs CLI11::CLI11)
 # The one executable lives at build/fcomb so the README's commands stay short.

@@ -237,7 +237,7 @@ Command add_compare_command(CLI::App& app) {
   o->heatmap_scale_opt = sub->add_option("--heatmap-scale", o->heatmap_scale,
                                          "difference shown at the top of the heatmap ramp (default: the largest "
                                          "max abs difference of all models)");
-  return [o] { return run_render_command([&] { return run(*o); }); };
+  return [o] { return run(*o); };
 }
 
 }  // namespace fcomb::cli

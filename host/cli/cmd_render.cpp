@@ -146,7 +146,7 @@ Command add_render_command(CLI::App& app) {
                                      "per material, the cheapest model whose max abs error at its n is within this "
                                      "budget (e.g. 0.01); excludes --model");
   sub->add_option("--costs", o->costs, "model costs from a `fcomb bench --json` file (default: lavapipe's)");
-  return [o] { return run_render_command([&] { return run(*o); }); };
+  return [o] { return run(*o); };
 }
 
 }  // namespace fcomb::cli

@@ -12,7 +12,6 @@
 #include "cli/exit_codes.hpp"
 #include "cli/output_files.hpp"
 #include "cli/render_setup.hpp"
-#include "fcomb/vk/error.hpp"
 #include "render/cli_options.hpp"
 #include "render/image_output.hpp"
 #include "render/input_error.hpp"
@@ -89,13 +88,7 @@ int run(const ViewCliOptions& o) {
 
   view::Window window(c.width, c.height, "fcomb view - " + scene.name);  // the full title comes with frame 1
   const vk::Surface surface = window.create_surface(*session.vulkan.instance);
-  view::ViewerResult result;
-  try {
-    result = view::run_viewer(window, device, surface, scene, vo);
-  } catch (const vk::Error& e) {
-    if (e.result() == VK_SUCCESS) throw DeviceSetupError(e.what());  // a capability the surface lacks
-    throw;
-  }
+  const view::ViewerResult result = view::run_viewer(window, device, surface, scene, vo);
 
   if (!o.screenshot.empty()) {
     if (!result.last_presented) throw render::InputError("--screenshot: no frame was presented");
@@ -150,16 +143,7 @@ Command add_view_command(CLI::App& app) {
                   "at exit, write the last presented image, read back from the swapchain, as PNG");
   sub->add_flag("--no-overlay", o->no_overlay, "no text on screen (model, n, frame time)");
   sub->footer(kKeyHelp);
-  return [o] {
-    return run_render_command([&] {
-      try {
-        return run(*o);
-      } catch (const view::WindowError& e) {
-        std::fprintf(stderr, "fcomb: error: %s\n", e.what());
-        return kExitBadInput;
-      }
-    });
-  };
+  return [o] { return run(*o); };
 }
 
 }  // namespace fcomb::cli

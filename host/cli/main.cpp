@@ -1,6 +1,5 @@
 // fcomb: cheap specular lobes, their coefficients, and the paper's claims checked.
 #include <cstdio>
-#include <exception>
 #include <map>
 
 #include <CLI/CLI.hpp>
@@ -8,9 +7,6 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/output_files.hpp"
-#include "cli/vulkan_session.hpp"
-#include "models/domain.hpp"
 
 int main(int argc, char** argv) {
   using namespace fcomb::cli;
@@ -43,22 +39,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fcomb: error: %s (see fcomb --help)\n", e.what());
     return kExitBadInput;
   }
-  try {
-    for (auto& [sub, run] : commands) {
-      if (sub->parsed()) return run();
-    }
-  } catch (const fcomb::DomainError& e) {
-    std::fprintf(stderr, "fcomb: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const DeviceSetupError& e) {
-    std::fprintf(stderr, "fcomb: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "fcomb: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fcomb: internal error: %s\n", e.what());
-    return kExitCheckFailed;
+  for (auto& [sub, run] : commands) {
+    if (sub->parsed()) return run_guarded(run);
   }
   return kExitBadInput;
 }

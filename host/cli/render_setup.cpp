@@ -1,11 +1,7 @@
 #include "cli/render_setup.hpp"
 
-#include <cstdio>
-
 #include <fmt/format.h>
 
-#include "cli/exit_codes.hpp"
-#include "render/image_output.hpp"
 #include "render/input_error.hpp"
 #include "render/render_targets.hpp"
 
@@ -22,18 +18,6 @@ RenderSession open_render_session(const render::CommonCliOptions& c, const Sessi
   s.samples = render::choose_samples(device, formats, render::requested_samples(c));
   render::check_target_memory(device, formats, c.width, c.height, s.samples);
   return s;
-}
-
-int run_render_command(const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const render::InputError& e) {
-    std::fprintf(stderr, "fcomb: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const render::ImageWriteError& e) {
-    std::fprintf(stderr, "fcomb: error: %s\n", e.what());
-    return kExitBadInput;
-  }
 }
 
 }  // namespace fcomb::cli

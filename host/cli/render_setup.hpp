@@ -1,10 +1,8 @@
-// What `fcomb render` and `fcomb compare` share before and around their renders: the Vulkan session checked for
-// what rendering needs (a graphics queue, the image size, the sample count, target memory), and the mapping of
-// their input and image-writing errors to the CLI's one-line exit 2.
+// What `fcomb render`, `fcomb compare` and `fcomb view` share before their renders: the Vulkan session checked for
+// what rendering needs (a graphics queue, the image size, the sample count, target memory).
 #pragma once
 
 #include <chrono>
-#include <functional>
 
 #include "cli/vulkan_session.hpp"
 #include "render/cli_options.hpp"
@@ -26,9 +24,5 @@ struct RenderSession {
 // --height at --samples; throws DeviceSetupError or render::InputError with the reason.
 // `extensions`: what the viewer adds (window system, swapchain).
 RenderSession open_render_session(const render::CommonCliOptions& c, const SessionExtensions& extensions = {});
-
-// Runs a rendering subcommand's body: render::InputError and render::ImageWriteError become one stderr line and
-// exit 2 (the other errors are main's).
-int run_render_command(const std::function<int()>& body);
 
 }  // namespace fcomb::cli
