@@ -82,6 +82,7 @@ add_library(fcomb_render STATIC
   render/heatmap.cpp
   render/contact_sheet.cpp
   render/srgb_encoder.cpp
+  render/compare.cpp
 )
 target_include_directories(fcomb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcomb_render PUBLIC fcomb_models fcomb_analysis fcomb::vk fcomb_embedded_spirv glm::glm
