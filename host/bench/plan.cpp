@@ -1,0 +1,140 @@
+#include "bench/plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "bench/bench_spirv.hpp"
+#include "bench/fragment.hpp"
+#include "bench/host_cost.hpp"
+#include "bench/opcount.hpp"
+#include "models/domain.hpp"
+
+namespace fcomb::bench {
+
+namespace fs = std::filesystem;
+
+BenchPlan make_plan(BenchOptions o) {
+  if (o.quick) {
+    o.invocations = 1u << 12;
+    o.repetitions = 3;
+  }
+  BenchPlan plan;
+  if (o.kernels.empty()) {
+    plan.kernels = all_kernels(true);
+  } else {
+    for (const char* required : {"empty", "blinn_phong"}) {
+      if (std::find(o.kernels.begin(), o.kernels.end(), required) == o.kernels.end()) o.kernels.insert(o.kernels.begin(), required);
+    }
+    for (const auto& name : o.kernels) {
+      auto k = find_kernel(name);
+      if (!k) throw DomainError("unknown benchmark kernel '" + name + "'");
+      plan.kernels.push_back(*k);
+    }
+  }
+  plan.options = std::move(o);
+  return plan;
+}
+
+BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const BenchProgress& on) {
+  const BenchOptions& o = plan.options;
+  auto progress = [&](const std::string& what) {
+    if (on.message) on.message(what);
+  };
+  BenchReport report;
+  auto done = [&](BenchSection s) {
+    if (on.section) on.section(s, report);
+  };
+  std::vector<Kernel> kernels = plan.kernels;
+  if (!device.enabled_features().shader_float16) {
+    std::erase_if(kernels, [](const Kernel& k) { return k.fp16; });
+    progress("no shaderFloat16 on this device; float16 kernels skipped");
+  }
+
+  report.device = device.info().name;
+  report.driver = device.info().driver_info;
+  done(BenchSection::device);
+  for (auto d : o.distributions) {
+    ThroughputOptions t;
+    t.kernels = kernels;
+    t.shininess = o.shininess;
+    t.invocations = o.invocations;
+    t.repetitions = o.repetitions;
+    t.warmup = o.quick ? 1 : 2;
+    t.distribution = d;
+    t.progress = [&](const std::string& s) {
+      progress(fmt::format("{} inputs, {}", d == Distribution::coherent ? "coherent" : "divergent", s));
+    };
+    report.throughput.push_back(measure_throughput(device, t));
+    done(BenchSection::throughput);
+  }
+  if (o.scaling) {
+    // Throughput against work: 2^16 .. 2^26 evaluations (64 per invocation), pow and F_COMB with the baseline.
+    const int top = o.quick ? 18 : 26;
+    for (int e = 16; e <= top; e += 2) {
+      ThroughputOptions t;
+      t.kernels = {*find_kernel("empty"), *find_kernel("blinn_phong"), *find_kernel("f_comb")};
+      t.shininess = o.shininess;
+      t.iterations = 64;
+      t.invocations = 1u << (e - 6);
+      t.repetitions = o.quick ? 2 : 7;
+      t.warmup = 1;
+      progress(fmt::format("scaling: 2^{} evaluations", e));
+      for (const auto& k : measure_throughput(device, t).kernels) {
+        report.scaling.push_back({k.kernel.name, std::ldexp(1.0, e), k.time_ns, k.evaluations_per_second});
+      }
+    }
+    done(BenchSection::scaling);
+  }
+  if (o.fragment) {
+    // Fragment cost: a full-screen shading pass (inside a sphere's silhouette) and the Teapot, 1 sample per pixel.
+    const std::vector<std::string> models{"blinn_phong", "schlick", "spherical_gaussian", "f_kv", "f_kub", "f_kub2",
+                                          "f_comb", "f_comb_fit", "f_comb_minimax"};
+    const uint32_t size = o.quick ? 128 : 1024;
+    for (const FragmentScene& scene :
+         {FragmentScene{"fullscreen", fs::path(o.assets) / "sphere.gltf", true},
+          FragmentScene{"teapot", fs::path(o.assets) / "teapot.gltf", false}}) {
+      FragmentOptions f;
+      f.models = models;
+      f.shininess = o.shininess;
+      f.width = f.height = size;
+      f.repetitions = o.quick ? 2 : 9;
+      f.warmup = 1;
+      f.progress = progress;
+      const auto rows = measure_fragment(device, scene, f);
+      report.fragment.insert(report.fragment.end(), rows.begin(), rows.end());
+    }
+    done(BenchSection::fragment);
+    if (o.scaling) {
+      for (uint32_t side : o.quick ? std::vector<uint32_t>{64, 128} : std::vector<uint32_t>{256, 512, 1024, 2048}) {
+        FragmentOptions f;
+        f.models = {"blinn_phong", "f_comb"};
+        f.shininess = o.shininess;
+        f.width = f.height = side;
+        f.repetitions = o.quick ? 2 : 5;
+        f.warmup = 1;
+        f.progress = progress;
+        const auto rows = measure_fragment(device, {"teapot", fs::path(o.assets) / "teapot.gltf", false}, f);
+        report.render_scaling.insert(report.render_scaling.end(), rows.begin(), rows.end());
+      }
+      done(BenchSection::render_scaling);
+    }
+  }
+  for (const auto& k : all_kernels(false)) {
+    report.op_counts.emplace_back(k.name, count_ops(gpu::bench_spirv(fmt::format("opcount_{}.spv", k.model_id))));
+  }
+  done(BenchSection::op_counts);
+  progress("host coefficient cost");
+  for (Model m : {Model::f_kub, Model::f_kub2, Model::f_comb}) {
+    for (auto s : {CoeffSource::exact, CoeffSource::paper_closed_form, CoeffSource::paper_fit}) {
+      if (!supports_source(m, s)) continue;
+      report.host_cost.push_back({std::string(to_string(m)), std::string(to_string(s)),
+                                  coefficient_cost_ns(m, o.shininess, s, o.quick ? 3 : 15, o.quick ? 10 : 200)});
+    }
+  }
+  done(BenchSection::host_cost);
+  return report;
+}
+
+}  // namespace fcomb::bench
