@@ -82,6 +82,7 @@ add_library(fcomb_render STATIC
   render/heatmap.cpp
   render/contact_sheet.cpp
   render/srgb_encoder.cpp
+  render/compare.cpp
 )
 target_include_directories(fcomb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcomb_render PUBLIC fcomb_models fcomb_analysis fcomb::vk fcomb_embedded_spirv glm::glm
@@ -105,6 +106,7 @@ add_executable(fcomb
   cli/cmd_compare.cpp
   cli/render_setup.cpp
   cli/vulkan_session.cpp
+  cli/exit_codes.cpp
 )
 target_link_libraries(fcomb PRIVATE fcomb_analysis fcomb_conform fcomb_render_cli fcomb_outputs CLI11::CLI11)
 # The one executable lives at build/fcomb so the README's commands stay short.
