@@ -26,6 +26,39 @@ expect 0 "coeffs n=80" -- coeffs --n 80
 expect 0 "coeffs paper fit" -- coeffs --n 36 --source paper_fit --json "$tmp/c.json"
 python3 -m json.tool "$tmp/c.json" >/dev/null || { echo "FAIL: coeffs JSON does not parse"; failures=$((failures + 1)); }
 grep -q '"u_connect"' "$tmp/c.json" || { echo "FAIL: coeffs JSON lacks u_connect"; failures=$((failures + 1)); }
+# The minimax F_COMB's fitted coefficients, in the text and the JSON (not null): the peak quadratic q(0) = 1, the
+# falloff cubic, u_junction < u_tail, the measured error in (0.0018, 0.0052] and the jumps it implies.
+expect 0 "coeffs minimax" -- coeffs --n 80 --model f_comb_minimax --json "$tmp/m.json"
+for word in "a1 =" "b3 =" "u_junction =" "u_tail =" "max |F - c^n| =" "junction jump ="; do
+  grep -qF "$word" "$tmp/out" || { echo "FAIL: coeffs minimax text lacks '$word'"; failures=$((failures + 1)); }
+done
+python3 - "$tmp/m.json" <<'PY' || failures=$((failures + 1))
+import json, sys
+m = json.load(open(sys.argv[1]))["models"]["f_comb_minimax"]
+ok = (m is not None and m["q"]["q0"] == 1.0 and m["q"]["a1"] < 0 and len(m["u_form"]) == 4
+      and 0 < m["u_junction"] < m["u_tail"] <= 80 and 0.0018 < m["max_error"] <= 0.0052
+      and 0 < m["junction_jump"] <= 2 * m["max_error"] + 1e-9 and m["tail_jump"] >= 0)
+if not ok:
+    print("FAIL: coeffs minimax JSON:", m)
+sys.exit(0 if ok else 1)
+PY
+python3 - "$tmp/c.json" <<'PY' || failures=$((failures + 1))
+import json, sys
+models = json.load(open(sys.argv[1]))["models"]
+nulls = [k for k, v in models.items() if v is None]
+if nulls:
+    print("FAIL: coeffs JSON has null for", nulls)
+sys.exit(1 if nulls else 0)
+PY
+expect 0 "coeffs all models" -- coeffs --n 3 --json "$tmp/all.json"
+python3 - "$tmp/all.json" <<'PY' || failures=$((failures + 1))
+import json, sys
+models = json.load(open(sys.argv[1]))["models"]
+if models.get("f_comb_minimax") is None or any(v is None for v in models.values()):
+    print("FAIL: coeffs --n 3 JSON has a null model:", models)
+    sys.exit(1)
+PY
+expect 2 "minimax has no paper source" -- coeffs --n 80 --model f_comb_minimax --source paper_fit
 expect 2 "no subcommand" --
 expect 2 "unknown option" -- coeffs --n 80 --bogus
 expect 2 "missing value" -- coeffs --n

@@ -1,4 +1,5 @@
-// `fcomb coeffs`: the uniforms a shader gets for one material, in both cubic forms, with tail and junction.
+// `fcomb coeffs`: the uniforms a shader gets for one material, in both cubic forms, with tail and junction (and
+// the minimax F_COMB's fitted peak quadratic, falloff cubic, cuts and measured error).
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -41,6 +42,32 @@ void print_cubic(const CubicCoefficients& k) {
              k.b[1], k.b[2], k.b[3]);
   fmt::print("  tail        u_tail = {:.17g}  (c = {:.9f}, {:.4f} deg; 0 beyond)\n", k.u_tail, 1.0 - k.u_tail / k.n,
              degrees(angle_from_u(k.u_tail, k.n)));
+}
+
+// The minimax F_COMB (models/f_comb_minimax.hpp): q for u <= u_junction, the cubic b up to u_tail, 0 beyond.
+nlohmann::json minimax_json(const MinimaxFcomb& x) {
+  return {{"q", {{"q0", x.q[0]}, {"a1", x.q[1]}, {"a2", x.q[2]}}},
+          {"u_form", {{"b0", x.b[0]}, {"b1", x.b[1]}, {"b2", x.b[2]}, {"b3", x.b[3]}}},
+          {"u_junction", x.u_junction},
+          {"cos_junction", 1.0 - x.u_junction / x.n},
+          {"u_tail", x.u_tail},
+          {"cos_tail", 1.0 - x.u_tail / x.n},
+          {"tail_angle_deg", degrees(angle_from_u(x.u_tail, x.n))},
+          {"max_error", x.max_error},
+          {"junction_jump", x.junction_jump},
+          {"tail_jump", x.tail_jump}};
+}
+
+void print_minimax(const MinimaxFcomb& x) {
+  fmt::print("  peak        q = 1 + a1 u + a2 u^2 for u <= u_junction = {:.17g}  (c = {:.9f})\n", x.u_junction,
+             1.0 - x.u_junction / x.n);
+  fmt::print("              a1 = {:.17g}  a2 = {:.17g}\n", x.q[1], x.q[2]);
+  fmt::print("  falloff     b0 = {:.17g}  b1 = {:.17g}  b2 = {:.17g}  b3 = {:.17g}   (u = n (1 - c))\n", x.b[0],
+             x.b[1], x.b[2], x.b[3]);
+  fmt::print("  tail        u_tail = {:.17g}  (c = {:.9f}, {:.4f} deg; 0 beyond)\n", x.u_tail, 1.0 - x.u_tail / x.n,
+             degrees(angle_from_u(x.u_tail, x.n)));
+  fmt::print("  error       max |F - c^n| = {:.6g}  junction jump = {:.6g}  tail jump = {:.6g}\n", x.max_error,
+             x.junction_jump, x.tail_jump);
 }
 
 int run(const CoeffsOptions& o) {
@@ -87,6 +114,9 @@ int run(const CoeffsOptions& o) {
            {"connect_source", to_string(p->connect_source)},
            {"f_kv_slope", 0.786},
            {"f_kub2", cubic_json(p->kub2)}};
+    } else if (const auto* x = inst.minimax()) {
+      print_minimax(*x);
+      j = minimax_json(*x);
     }
     out["models"][std::string(to_string(m))] = j;
   }
@@ -100,7 +130,8 @@ Command add_coeffs_command(CLI::App& app) {
   auto o = std::make_shared<CoeffsOptions>();
   CLI::App* sub = app.add_subcommand("coeffs", "print the host-computed coefficients of one material");
   sub->add_option("--n", o->n, "shininess n")->required();
-  sub->add_option("--model", o->models, "f_kub, f_kub2, f_comb (repeatable; default: all that --source has)");
+  sub->add_option("--model", o->models,
+                  "f_kub, f_kub2, f_comb, f_comb_minimax (repeatable; default: all that --source has)");
   sub->add_option("--source", o->source, "exact | paper_closed_form | paper_fit (default exact)");
   sub->add_option("--connect-source", o->connect_source,
                   "F_COMB junction: exact | paper_precise | paper_simplified (default: matches --source)");
