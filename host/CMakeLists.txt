@@ -110,13 +110,8 @@ target_link_libraries(fcomb PRIVATE fcomb_analysis fcomb_conform fcomb_render_cl
 # The one executable lives at build/fcomb so the README's commands stay short.
 set_target_properties(fcomb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
-# fcomb_export: Disney BRDF Explorer files with the coefficients computed in GLSL from n (fcomb export-brdf).
-add_library(fcomb_export STATIC export/brdf_export.cpp)
-target_include_directories(fcomb_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fcomb_export PUBLIC fcomb_models PRIVATE fmt::fmt)
-target_compile_definitions(fcomb_export PRIVATE FCOMB_VERSION="${PROJECT_VERSION}")
-target_sources(fcomb PRIVATE cli/cmd_export_brdf.cpp)
-target_link_libraries(fcomb PRIVATE fcomb_export)
+# fcomb_export and fcomb export-brdf (BRDF Explorer files; GLSL from shaders/export/, compiled at build time).
+add_subdirectory(export)
 
 # The drop-in package: single-file GLSL, install rules, fcombConfig.cmake (docs/engine-integration.md).
 include(${PROJECT_SOURCE_DIR}/cmake/fcombPackage.cmake)

@@ -12,6 +12,8 @@
 //   block: max |b_k glsl - b_k host| over the four cubic coefficients, against the host block's own float
 //         rounding.
 // The bounds asserted are the measured values with margin (printed, and quoted in docs/rendering.md).
+// The paper's sources (export-brdf --source) are measured the same way against the host's model for that source,
+// over their own n range ([5, 256] where the paper's fits or junction formulas are used).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,13 +54,17 @@ struct BrdfUniforms {  // std140: float n; bool divide_by_NdotL, normalized, sho
   uint32_t divide_by_ndotl, normalized, show_error;
 };
 
-std::string kernel_source(Model m) {
+std::string kernel_source(Model m, const fcomb::brdf::Source& source) {
   std::string s = "#version 450\nlayout(local_size_x = 64) in;\n";
   s += "// BRDF Explorer's uniforms; Vulkan has no loose uniforms, an anonymous block keeps the bare names.\n";
   s += "layout(std140, binding = 3) uniform BrdfExplorerParameters {\n";
-  for (const auto& p : fcomb::brdf::parameters(m, {})) s += fmt::format("    {} {};\n", p.type, p.name);
+  fcomb::brdf::ExportOptions options;
+  options.source = source;
+  for (const auto& p : fcomb::brdf::parameters(m, options)) {
+    s += fmt::format("    {} {};\n", p.type, p.name);
+  }
   s += "};\n\n";
-  s += fcomb::brdf::shader_source(m);
+  s += fcomb::brdf::shader_source(m, source);
   s += R"(
 layout(std430, binding = 0) readonly buffer Inputs { vec4 inputs[]; };  // c, n, block slot (< 0: none), 0
 layout(std430, binding = 1) writeonly buffer Values { float values[]; };
@@ -74,12 +80,13 @@ void main() {
   return s;
 }
 
-std::vector<uint32_t> compile(Model m) {
+std::vector<uint32_t> compile(Model m, const fcomb::brdf::Source& source) {
   const std::filesystem::path dir = std::filesystem::current_path() / "brdf_kernels";
   std::filesystem::create_directories(dir);
-  const auto src = dir / fmt::format("{}.comp", fcomb::to_string(m));
-  const auto spv = dir / fmt::format("{}.comp.spv", fcomb::to_string(m));
-  std::ofstream(src) << kernel_source(m);
+  const std::string stem = fcomb::brdf::file_name(m, source);
+  const auto src = dir / fmt::format("{}.comp", stem);
+  const auto spv = dir / fmt::format("{}.comp.spv", stem);
+  std::ofstream(src) << kernel_source(m, source);
   std::filesystem::remove(spv);
   const std::string cmd = fmt::format("\"{}\" --target-env=vulkan1.1 -o \"{}\" \"{}\" && \"{}\" --target-env vulkan1.1 \"{}\"",
                                       FCOMB_GLSLC, spv.string(), src.string(), FCOMB_SPIRV_VAL, spv.string());
@@ -90,14 +97,14 @@ std::vector<uint32_t> compile(Model m) {
   return fcomb::vk::load_spirv(spv);
 }
 
-std::vector<double> shininess_grid(Model m) {
-  const double lo = fcomb::brdf::min_n(m), hi = fcomb::brdf::kMaxN;
+std::vector<double> shininess_grid(Model m, const fcomb::brdf::Source& source) {
+  const double lo = fcomb::brdf::min_n(m, source), hi = fcomb::brdf::max_n(m, source);
   std::vector<double> ns;
   constexpr int kLog = 240;
   for (int i = 0; i <= kLog; ++i) ns.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / kLog));
   for (double n : {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0, 16.0, 17.0, 18.0,
                    19.0, 20.0, 2.5, 2.9, 3.5, 3.7, 80.0, 256.0, 1000.0}) {
-    if (n >= lo) ns.push_back(n);
+    if (n >= lo && n <= hi) ns.push_back(n);
   }
   for (double& n : ns) n = static_cast<float>(n);  // what the shader gets
   return ns;
@@ -155,7 +162,8 @@ struct Measured {
   std::size_t samples = 0, at_cuts = 0;
 };
 
-class BrdfPrecision : public ::testing::TestWithParam<Model> {
+template <typename Param>
+class BrdfPrecisionBase : public ::testing::TestWithParam<Param> {
  protected:
   static void SetUpTestSuite() {
     fcomb::vk::InstanceOptions options;
@@ -172,10 +180,10 @@ class BrdfPrecision : public ::testing::TestWithParam<Model> {
     EXPECT_EQ(log_->count(), 0u) << log_->summary();
   }
 
-  Measured measure(Model m) {
-    const auto words = compile(m);
+  Measured measure(Model m, const fcomb::brdf::Source& source = {}) {
+    const auto words = compile(m, source);
     if (words.empty()) return {};
-    const auto ns = shininess_grid(m);
+    const auto ns = shininess_grid(m, source);
     std::vector<Sample> in;
     std::vector<std::size_t> first;  // first sample of each n
     for (std::size_t j = 0; j < ns.size(); ++j) {
@@ -218,7 +226,7 @@ class BrdfPrecision : public ::testing::TestWithParam<Model> {
     Measured r;
     for (std::size_t j = 0; j < ns.size(); ++j) {
       const double n = ns[j];
-      const fcomb::ModelInstance inst(m, n, fcomb::CoeffSource::exact);
+      const fcomb::ModelInstance inst(m, n, source.coeffs, source.connect);
       const Block& g = blocks[j];
       const Cuts h = host_cuts(inst);
       const Cuts gc{g.shape[1], m == Model::f_kv ? -1.0 : static_cast<double>(g.shape[2])};
@@ -263,11 +271,14 @@ class BrdfPrecision : public ::testing::TestWithParam<Model> {
         if (n <= 1000.0) r.value_slider = std::max(r.value_slider, std::isnan(d) ? 1e9 : d);
       }
     }
+    const std::string label = source.coeffs == fcomb::CoeffSource::exact && !source.connect
+                                  ? std::string(fcomb::to_string(m))
+                                  : fcomb::brdf::file_name(m, source);
     fmt::print("{:>15}: value {:.2e} (n = {:.4g}, c = {:.9g}), slider range {:.2e}; tail {:.2e} (n = {:.4g}), "
                "junction {:.2e} (n = {:.4g}); cubic coefficients {:.2e} (n = {:.4g}; host block's float rounding {:.2e}); "
                "{} samples, {} between cuts\n",
-               fcomb::to_string(m), r.value, r.value_n, r.value_c, r.value_slider, r.tail, r.tail_n, r.junction,
-               r.junction_n, r.block, r.block_n, r.block_rounding, r.samples, r.at_cuts);
+               label, r.value, r.value_n, r.value_c, r.value_slider, r.tail, r.tail_n, r.junction, r.junction_n, r.block,
+               r.block_n, r.block_rounding, r.samples, r.at_cuts);
     return r;
   }
 
@@ -276,9 +287,14 @@ class BrdfPrecision : public ::testing::TestWithParam<Model> {
   static std::shared_ptr<fcomb::vk::MessageLog> log_;
 };
 
-std::optional<fcomb::vk::Instance> BrdfPrecision::instance_;
-std::optional<fcomb::vk::Device> BrdfPrecision::device_;
-std::shared_ptr<fcomb::vk::MessageLog> BrdfPrecision::log_;
+template <typename Param>
+std::optional<fcomb::vk::Instance> BrdfPrecisionBase<Param>::instance_;
+template <typename Param>
+std::optional<fcomb::vk::Device> BrdfPrecisionBase<Param>::device_;
+template <typename Param>
+std::shared_ptr<fcomb::vk::MessageLog> BrdfPrecisionBase<Param>::log_;
+
+using BrdfPrecision = BrdfPrecisionBase<Model>;
 
 // Bounds: the measured values on lavapipe with 2-3x margin (see the printed line).
 struct Bound {
@@ -312,5 +328,49 @@ INSTANTIATE_TEST_SUITE_P(Models, BrdfPrecision,
                          ::testing::Values(Model::f_kv, Model::f_kub, Model::f_kub2, Model::f_comb,
                                            Model::f_comb_minimax),
                          [](const ::testing::TestParamInfo<Model>& p) { return std::string(fcomb::to_string(p.param)); });
+
+// The paper's sources: the same three measures against ModelInstance(model, n, source, connect).
+struct SourceCase {
+  Model model;
+  fcomb::brdf::Source source;
+  Bound bound;
+};
+void PrintTo(const SourceCase& c, std::ostream* os) { *os << fcomb::brdf::file_name(c.model, c.source); }
+
+using BrdfSourcePrecision = BrdfPrecisionBase<SourceCase>;
+
+TEST_P(BrdfSourcePrecision, ExportedMathMatchesHost) {
+  const SourceCase& c = GetParam();
+  const Measured r = measure(c.model, c.source);
+  EXPECT_GT(r.samples, 10000u);
+  EXPECT_LE(r.value, c.bound.value) << "at n = " << r.value_n << ", c = " << r.value_c;
+  EXPECT_LE(r.tail, c.bound.tail) << "at n = " << r.tail_n;
+  EXPECT_LE(r.junction, c.bound.junction) << "at n = " << r.junction_n;
+  EXPECT_LE(r.block, c.bound.block);
+  EXPECT_LT(r.at_cuts, r.samples / 100);
+}
+
+using fcomb::CoeffSource;
+using fcomb::ConnectSource;
+// Measured (lavapipe, Mesa 22.3.6), value / tail / junction / cubic coefficients: F_KUB closed form 1.6e-5 /
+// 4.3e-6 / - / 1.6e-5 and F_KUB2 closed form 1.8e-5 / 1.1e-5 / - / 1.8e-5, both at n ~ 1e4 and from the host's side
+// (its literal closed form cancels in double there; over the slider's [1, 1000] 4.0e-7 and 1.1e-6); F_KUB2 fit
+// 3.5e-7 / 1.2e-6 / - / 8.0e-8; F_COMB closed form (precise junction) 3.2e-7 / 1.3e-6 / 4.5e-5 (n ~ 244: cos
+// connect in float, u = n (1 - x)) / 2.0e-7; F_COMB fit 3.5e-7 / 1.2e-6 / 1.8e-7 / 8.0e-8, with the exact junction
+// 2.7e-7 junction; F_COMB exact with the simplified junction 3.2e-7 / 1.3e-6 / 1.8e-7 / 2.0e-7. Bounds: 2-3x.
+INSTANTIATE_TEST_SUITE_P(
+    Sources, BrdfSourcePrecision,
+    ::testing::Values(
+        SourceCase{Model::f_kub, {CoeffSource::paper_closed_form, {}}, {4e-5, 1e-5, 0.0, 4e-5}},
+        SourceCase{Model::f_kub2, {CoeffSource::paper_closed_form, {}}, {4e-5, 3e-5, 0.0, 4e-5}},
+        SourceCase{Model::f_kub2, {CoeffSource::paper_fit, {}}, {1e-6, 3e-6, 0.0, 2e-7}},
+        SourceCase{Model::f_comb, {CoeffSource::paper_closed_form, {}}, {1e-6, 3e-6, 1e-4, 5e-7}},
+        SourceCase{Model::f_comb, {CoeffSource::paper_fit, {}}, {1e-6, 3e-6, 5e-7, 2e-7}},
+        SourceCase{Model::f_comb, {CoeffSource::paper_fit, ConnectSource::exact}, {1e-6, 3e-6, 7e-7, 2e-7}},
+        SourceCase{Model::f_comb, {CoeffSource::exact, ConnectSource::paper_simplified}, {1e-6, 3e-6, 5e-7, 5e-7}}),
+    [](const ::testing::TestParamInfo<SourceCase>& p) {
+      std::string name = fcomb::brdf::file_name(p.param.model, p.param.source);
+      return name.substr(6, name.size() - 11);  // fcomb_<...>.brdf
+    });
 
 }  // namespace

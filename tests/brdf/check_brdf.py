@@ -14,6 +14,10 @@ core fragment shader and vertex shader (the Explorer compiles the code into both
 450 with the parameters in an anonymous std140 block (bare names kept) into SPIR-V, and as GLSL ES 3.10, which
 has no implicit int-to-float conversion (so the code writes float literals where floats are meant).
 The command line: bad model, bad slider range -> exit 2 with a one-line message and no file written.
+Sources (--source, --connect-source): the paper's sources write their own files (fcomb_<model>_<source>.brdf), for
+the models that have them, with the slider in the formulas' range [5, 256]; their shaders carry other constants
+than exact's (the power-of-two fits, the printed junction formulas) and pass the same format and compile checks;
+a model without the source, an unknown source, or a slider past 256 -> exit 2.
 """
 import os
 import re
@@ -27,6 +31,7 @@ TEMPLATE_UNIFORMS = {"brightness", "gamma", "exposure", "incidentVector", "incid
 BUILTINS = {"reflect", "refract", "smoothstep", "normalize", "dot", "pow", "exp", "max", "min", "clamp", "mix",
             "abs", "sqrt", "length", "cross", "step", "sign"}
 BRDF_SIGNATURE = re.compile(r"vec3\s+BRDF\s*\(\s*vec3\s+L\s*,\s*vec3\s+V\s*,\s*vec3\s+N\s*,\s*vec3\s+X\s*,\s*vec3\s+Y\s*\)")
+FLOAT_LITERAL = re.compile(r"(?<![\w.])\d+\.\d*(?:e[-+]?\d+)?|(?<![\w.])\d+e[-+]?\d+")
 FUNCTION_DEF = re.compile(r"^\s*(?:float|vec[234]|bool|int|void|FcombBxLobe)\s+(\w+)\s*\(", re.M)
 
 failures = []
@@ -160,6 +165,75 @@ def run(fcomb, *args):
     return subprocess.run([fcomb, "export-brdf", *args], capture_output=True, text=True)
 
 
+def constants(shader):
+    """The float literals of a shader, outside comments."""
+    code = "\n".join(line.split("//")[0] for line in shader.split("\n"))
+    return set(FLOAT_LITERAL.findall(code))
+
+
+def check_sources(fcomb, glslang, tmp, exact_dir):
+    exact = {m: check_format(os.path.join(exact_dir, f"fcomb_{m}.brdf"))[1] for m in MODELS}
+    paper, wide, minimax = [5.0, 256.0, 80.0], [1.0, 1000.0, 80.0], [5.0, 1000.0, 80.0]
+    # (source, connect source) -> {file: (model, text its shader must hold, n slider)}
+    cases = {
+        ("paper_fit", None): {"fcomb_f_kub2_paper_fit.brdf": ("f_kub2", "fcomb_bx_fit_poly", paper),
+                              "fcomb_f_comb_paper_fit.brdf": ("f_comb", "fcomb_bx_connect_paper", paper)},
+        ("paper_closed_form", None): {
+            "fcomb_f_kub_paper_closed_form.brdf": ("f_kub", "printed closed form", wide),
+            "fcomb_f_kub2_paper_closed_form.brdf": ("f_kub2", "printed closed form", wide),
+            "fcomb_f_comb_paper_closed_form.brdf": ("f_comb", "8453383423744.0", paper)},
+        ("paper_fit", "exact"): {
+            "fcomb_f_kub2_paper_fit.brdf": ("f_kub2", "fcomb_bx_fit_poly", paper),
+            "fcomb_f_comb_paper_fit_connect_exact.brdf": ("f_comb", "fcomb_bx_connect(b, n, u_tail)", paper)},
+        # A junction source changes F_COMB only.
+        ("exact", "paper_simplified"): {
+            **{f"fcomb_{m}.brdf": (m, "BRDF", minimax if m == "f_comb_minimax" else wide)
+               for m in MODELS if m != "f_comb"},
+            "fcomb_f_comb_connect_paper_simplified.brdf": ("f_comb", "1.0 / 1048576.0", paper)},
+    }
+    for (source, connect), want in cases.items():
+        d = os.path.join(tmp, f"src_{source}_{connect}")
+        args = ["--out", d, "--source", source] + (["--connect-source", connect] if connect else [])
+        r = run(fcomb, *args)
+        if r.returncode != 0:
+            fail(f"export-brdf {' '.join(args[2:])}: exit {r.returncode}: {r.stderr}")
+            continue
+        files = sorted(os.listdir(d))
+        if files != sorted(want):
+            fail(f"export-brdf {' '.join(args[2:])} wrote {files}, want {sorted(want)}")
+        for name, (model, needle, slider) in want.items():
+            path = os.path.join(d, name)
+            if not os.path.exists(path):
+                continue
+            params, shader = check_format(path)
+            check_compiles(glslang, tmp, name[:-5], params, shader)
+            if needle not in shader:
+                fail(f"{name}: shader lacks {needle!r}")
+            if n_slider(params) != slider:
+                fail(f"{name}: n slider {n_slider(params)}, want {slider}")
+            if name == f"fcomb_{model}.brdf":
+                if shader != exact[model]:
+                    fail(f"{name}: --connect-source changed a model without a junction")
+            elif model in ("f_kub", "f_kub2") and source == "paper_closed_form":
+                # The printed closed form is the exact solve written out: the same constants, another comment.
+                if constants(shader) != constants(exact[model]) or shader == exact[model]:
+                    fail(f"{name}: want exact's constants under another comment")
+            elif not constants(shader) - constants(exact[model]):
+                fail(f"{name}: no constant that exact's shader lacks")
+    # Bad sources: exit 2, one line, nothing written.
+    for args in (["--model", "f_kv", "--source", "paper_fit"], ["--model", "f_kub", "--source", "paper_fit"],
+                 ["--model", "f_comb_minimax", "--source", "paper_closed_form"], ["--source", "guess"],
+                 ["--connect-source", "nope"], ["--source", "paper_fit", "--n-max", "300"],
+                 ["--model", "f_comb", "--connect-source", "paper_precise", "--n-default", "2"]):
+        bad = os.path.join(tmp, "bad_source")
+        r = run(fcomb, "--out", bad, *args)
+        lines = r.stderr.strip().splitlines()
+        if r.returncode != 2 or len(lines) != 1:
+            fail(f"export-brdf {' '.join(args)}: exit {r.returncode}, stderr {r.stderr!r}; want 2 and one line")
+        if os.path.exists(bad):
+            fail(f"export-brdf {' '.join(args)} wrote {bad}")
+
+
 def main():
     fcomb, glslang = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryDirectory() as tmp:
@@ -209,6 +283,7 @@ def main():
         r = subprocess.run([fcomb, "export-brdf"], capture_output=True, text=True)
         if r.returncode != 2:
             fail(f"export-brdf without --out: exit {r.returncode}, want 2")
+        check_sources(fcomb, glslang, tmp, out)
 
     print(f"check_brdf: {len(MODELS)} files, {len(failures)} failures")
     return 1 if failures else 0
