@@ -126,7 +126,9 @@ BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const Benc
   }
   done(BenchSection::op_counts);
   progress("host coefficient cost");
-  for (Model m : {Model::f_kub, Model::f_kub2, Model::f_comb}) {
+  // Every catalogue lobe that takes host coefficients, for each source it has.
+  for (Model m : kAllModels) {
+    if (!has_coefficients(m)) continue;
     for (auto s : {CoeffSource::exact, CoeffSource::paper_closed_form, CoeffSource::paper_fit}) {
       if (!supports_source(m, s)) continue;
       report.host_cost.push_back({std::string(to_string(m)), std::string(to_string(s)),

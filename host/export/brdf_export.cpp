@@ -22,8 +22,20 @@
 namespace fcomb::brdf {
 namespace {
 
-constexpr std::array<Model, 5> kExportable{Model::f_kv, Model::f_kub, Model::f_kub2, Model::f_comb,
-                                           Model::f_comb_minimax};
+// The catalogue's kExportable rows, in its order.
+constexpr auto kExportable = [] {
+  constexpr std::size_t count = [] {
+    std::size_t k = 0;
+    for (const CatalogueEntry& e : kCatalogue) k += e.has(fcomb::kExportable) ? 1 : 0;
+    return k;
+  }();
+  std::array<Model, count> out{};
+  std::size_t i = 0;
+  for (const CatalogueEntry& e : kCatalogue) {
+    if (e.has(fcomb::kExportable)) out[i++] = *e.model;
+  }
+  return out;
+}();
 
 // A GLSL float literal that round-trips the float nearest x: always with a '.', so it is never an int.
 std::string lit(double x) {
