@@ -32,8 +32,8 @@ TEST(Models, EveryOutputIsInUnitRangeOnTheWholeDomain) {
         // Half the points uniform in c, half crowded into the lobe.
         const double c = i <= 10000 ? i / 10000.0 : 1.0 - std::min(1.0, 30.0 / n) * (i - 10000) / 10000.0;
         const double f = m(c);
-        ASSERT_TRUE(f >= 0.0 && f <= 1.0) << to_string(m.model()) << " " << to_string(m.source()) << " n=" << n
-                                          << " c=" << c << " f=" << f;
+        ASSERT_TRUE(f >= 0.0 && f <= 1.0)
+            << to_string(m.model()) << " " << to_string(m.source()) << " n=" << n << " c=" << c << " f=" << f;
       }
     }
   }

@@ -22,14 +22,16 @@ std::string read(const fs::path& p) {
 class StagedOutputsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() / ("fcomb_staged_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                       "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir = fs::temp_directory_path() /
+          ("fcomb_staged_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir);
     fs::create_directories(dir);
   }
   void TearDown() override { fs::remove_all(dir); }
   std::size_t entries(const fs::path& p) const {
-    return static_cast<std::size_t>(std::distance(fs::recursive_directory_iterator(p), fs::recursive_directory_iterator{}));
+    return static_cast<std::size_t>(
+        std::distance(fs::recursive_directory_iterator(p), fs::recursive_directory_iterator{}));
   }
   fs::path dir;
 };
@@ -47,9 +49,7 @@ TEST_F(StagedOutputsTest, NothingIsVisibleBeforeCommitAndEverythingAfter) {
 }
 
 TEST_F(StagedOutputsTest, AFailureBeforeCommitKeepsTheOldFilesAndRemovesTheNewFolders) {
-  {
-    std::ofstream(dir / "image.png") << "old image";
-  }
+  { std::ofstream(dir / "image.png") << "old image"; }
   {
     StagedOutputs out;
     out.write_text(dir / "image.png", "new image");

@@ -70,7 +70,8 @@ TEST(PiecesParams, BlockHoldsTheFitRoundedToFloat) {
   EXPECT_EQ(b.shape[3], static_cast<float>(p.k));
   for (int i = 0; i < gpu::kMaxPieces; ++i) {
     for (int j = 0; j < 4; ++j) {
-      const float want = i < p.k ? static_cast<float>(p.t_coeff[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]) : 0.0f;
+      const float want =
+          i < p.k ? static_cast<float>(p.t_coeff[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]) : 0.0f;
       EXPECT_EQ(b.coeff[i][j], want) << i << " " << j;
     }
   }
@@ -98,7 +99,8 @@ TEST(PiecesParams, Float32EvaluationIsStableOverTheDomain) {
     const CubicPieces p = fit_cubic_pieces(n, 1e-3);
     const gpu::PiecesParams b = gpu::pieces_params(p);
     for (int i = 0; i < p.k; ++i) {
-      for (double a : p.t_coeff[static_cast<std::size_t>(i)]) largest_coefficient = std::max(largest_coefficient, std::abs(a));
+      for (double a : p.t_coeff[static_cast<std::size_t>(i)])
+        largest_coefficient = std::max(largest_coefficient, std::abs(a));
     }
     const double nf = b.shape[0];
     for (int j = 0; j <= 20000; ++j) {

@@ -27,9 +27,13 @@ TEST(Sources, ClosedFormsEqualTheExactSolve) {
   for (double n = 1.0; n <= 10000.0; n *= 1.1) {
     const double bound = 1e-12 + 5e-17 * n * n * n;  // ~ eps n^3 / 4
     EXPECT_LE(max_coeff_diff(f_kub_coefficients(n, CoeffSource::paper_closed_form),
-                             f_kub_coefficients(n, CoeffSource::exact)), bound) << n;
+                             f_kub_coefficients(n, CoeffSource::exact)),
+              bound)
+        << n;
     EXPECT_LE(max_coeff_diff(f_kub2_coefficients(n, CoeffSource::paper_closed_form),
-                             f_kub2_coefficients(n, CoeffSource::exact)), bound) << n;
+                             f_kub2_coefficients(n, CoeffSource::exact)),
+              bound)
+        << n;
   }
 }
 

@@ -16,13 +16,14 @@ namespace fcomb {
 std::vector<ModelCost> default_model_costs() {
   // Compute cost relative to pow of each catalogue kBudget row, from the benchmark (error_budget.hpp).
   static constexpr std::pair<Model, double> kCost[] = {
-      {Model::blinn_phong, 1.00}, {Model::schlick, 1.10}, {Model::spherical_gaussian, 0.66},
-      {Model::f_kv, 0.40},        {Model::f_kub, 0.52},   {Model::f_kub2, 0.53},
+      {Model::blinn_phong, 1.00}, {Model::schlick, 1.10},       {Model::spherical_gaussian, 0.66},
+      {Model::f_kv, 0.40},        {Model::f_kub, 0.52},         {Model::f_kub2, 0.53},
       {Model::f_comb, 0.66},      {Model::f_comb_minimax, 0.66}};
   std::vector<ModelCost> out;
   for (const CatalogueEntry& e : kCatalogue) {
     if (!e.has(kBudget)) continue;
-    const auto* c = std::find_if(std::begin(kCost), std::end(kCost), [&](const auto& mc) { return mc.first == e.model; });
+    const auto* c =
+        std::find_if(std::begin(kCost), std::end(kCost), [&](const auto& mc) { return mc.first == e.model; });
     if (c == std::end(kCost)) throw std::logic_error(fmt::format("error budget: no default cost for {}", e.name));
     out.push_back({c->first, c->second});
   }
@@ -55,7 +56,8 @@ std::vector<ModelCost> model_costs_from_bench(const std::filesystem::path& path)
 }
 
 BudgetChoice cheapest_within_budget(double budget, double n, const std::vector<ModelCost>& costs) {
-  if (!(budget > 0.0) || !std::isfinite(budget)) throw DomainError(fmt::format("--max-error {} is not positive", budget));
+  if (!(budget > 0.0) || !std::isfinite(budget))
+    throw DomainError(fmt::format("--max-error {} is not positive", budget));
   require_shininess(n, kMinShininess, kMaxShininess, "error budget");
   std::optional<BudgetChoice> best;
   const double epi = epicenter_u(n);

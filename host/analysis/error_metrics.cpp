@@ -80,8 +80,7 @@ ErrorMetrics measure_error(const ModelInstance& m, double epi_u) {
   if (const auto* p = m.comb()) {
     // Stop just short of the tail: whether the last sample lands on the cut (adding the jump to 0 to the arc)
     // would otherwise depend on rounding.
-    const double g_connect = angle_from_u(p->u_connect, n),
-                 g_tail = angle_from_u(p->kub2.u_tail, n) * (1.0 - 1e-9);
+    const double g_connect = angle_from_u(p->u_connect, n), g_tail = angle_from_u(p->kub2.u_tail, n) * (1.0 - 1e-9);
     e.kv_share_angle = g_connect / g_tail;
     constexpr int kArc = 8192;
     const double head = arc_length(m, 0.0, g_connect, kArc), tail = arc_length(m, g_connect, g_tail, kArc);

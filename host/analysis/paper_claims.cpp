@@ -86,11 +86,10 @@ std::vector<ClaimCheck> check_paper_claims(const std::vector<SweepRow>& rows) {
       "median over integer n in [5, 256] of the max relative error |F - c^n| / c^n in the epicenter "
       "(gamma <= exact connect(n))";
   for (Model m : {Model::f_comb, Model::f_kub, Model::f_kv}) {
-    out.push_back(make("Fig. 6", "epicenter max relative error, " + std::string(to_string(m)), 0.0304, rel_def,
-                       [&, m](CoeffSource s) {
-                         return median_over_n(rows, m, s, lo, hi, &ErrorMetrics::max_rel_epicenter);
-                       },
-                       m == Model::f_comb));
+    out.push_back(make(
+        "Fig. 6", "epicenter max relative error, " + std::string(to_string(m)), 0.0304, rel_def,
+        [&, m](CoeffSource s) { return median_over_n(rows, m, s, lo, hi, &ErrorMetrics::max_rel_epicenter); },
+        m == Model::f_comb));
   }
 
   const auto angle_rows = with_share(rows, false), arc_rows = with_share(rows, true);

@@ -9,14 +9,14 @@
 namespace fcomb {
 
 struct ClaimCheck {
-  std::string figure;      // "Fig. 7"
-  std::string claim;       // "max abs error of F_KUB"
-  double paper = 0.0;      // the printed value (fractions, not percent)
-  double measured = 0.0;   // ours, exact coefficients
+  std::string figure;     // "Fig. 7"
+  std::string claim;      // "max abs error of F_KUB"
+  double paper = 0.0;     // the printed value (fractions, not percent)
+  double measured = 0.0;  // ours, exact coefficients
   double measured_closed_form = 0.0;
   double measured_fit = 0.0;  // NaN where the model has no fit
-  std::string definition;  // how `measured` was computed
-  bool reproduced = false; // |measured - paper| <= 10 % of paper (the paper's values are read off plots)
+  std::string definition;     // how `measured` was computed
+  bool reproduced = false;    // |measured - paper| <= 10 % of paper (the paper's values are read off plots)
 };
 
 // Relative tolerance for "reproduced": the paper prints one or two significant digits read off its plots.

@@ -133,8 +133,7 @@ std::string claims_markdown(const std::vector<ClaimCheck>& claims) {
     const bool percent = c.figure != "Fig. 7";
     auto f = [&](double v) { return percent ? pct(v) : num(v, "{:.4f}"); };
     s += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", c.figure, c.claim, f(c.paper), f(c.measured),
-                     f(c.measured_closed_form), f(c.measured_fit),
-                     verdict(c));
+                     f(c.measured_closed_form), f(c.measured_fit), verdict(c));
   }
   s += "\nDefinitions:\n";
   for (const ClaimCheck& c : claims) s += fmt::format("- {} {}: {}\n", c.figure, c.claim, c.definition);
@@ -148,11 +147,11 @@ std::string model_summary_markdown(const std::vector<SweepRow>& rows, double n_m
       "|---|---|---|---|---|---|---|---|\n",
       n_max);
   for (const Summary& x : summarise(rows, n_max)) {
-    s += fmt::format("| {} | {} | {} ({}) | {} | {} | {} | {} | {} |\n", to_string(x.model), to_string(x.source),
-                     num(x.max_abs_paper), num(x.n_at_max_abs, "{:g}"), num(x.max_abs_wide), pct(x.rel_epi_median),
-                     num(x.rms_mean),
-                     std::isnan(x.kv_share_angle) ? std::string("") : pct(x.kv_share_angle) + " / " + pct(x.kv_share_arc),
-                     x.unavailable);
+    s += fmt::format(
+        "| {} | {} | {} ({}) | {} | {} | {} | {} | {} |\n", to_string(x.model), to_string(x.source),
+        num(x.max_abs_paper), num(x.n_at_max_abs, "{:g}"), num(x.max_abs_wide), pct(x.rel_epi_median), num(x.rms_mean),
+        std::isnan(x.kv_share_angle) ? std::string("") : pct(x.kv_share_angle) + " / " + pct(x.kv_share_arc),
+        x.unavailable);
   }
   return s;
 }
@@ -182,8 +181,7 @@ std::string source_distance_markdown(const std::vector<SourceDistanceRow>& rows)
     const bool connect = item.rfind("connect", 0) == 0;
     s += fmt::format("| {} | [{:g}, {:g}] | {} | {} | {} | {} | {:g} |\n", item, a.n_lo, a.n_hi,
                      connect ? "" : num(a.coeff, "{:.3g}"), connect ? "" : num(a.func, "{:.3g}"),
-                     connect ? "" : num(a.tail, "{:.3g}"),
-                     connect ? num(a.deg, "{:.4f}") : "", a.n_at);
+                     connect ? "" : num(a.tail, "{:.3g}"), connect ? num(a.deg, "{:.4f}") : "", a.n_at);
   }
   return s;
 }
@@ -254,9 +252,14 @@ nlohmann::json claims_json(const std::vector<ClaimCheck>& claims) {
   auto j = nlohmann::json::array();
   auto v = [](double x) { return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x); };
   for (const auto& c : claims) {
-    j.push_back({{"figure", c.figure}, {"claim", c.claim}, {"paper", c.paper}, {"measured_exact", v(c.measured)},
-                 {"measured_paper_closed_form", v(c.measured_closed_form)}, {"measured_paper_fit", v(c.measured_fit)},
-                 {"definition", c.definition}, {"reproduced", c.reproduced}});
+    j.push_back({{"figure", c.figure},
+                 {"claim", c.claim},
+                 {"paper", c.paper},
+                 {"measured_exact", v(c.measured)},
+                 {"measured_paper_closed_form", v(c.measured_closed_form)},
+                 {"measured_paper_fit", v(c.measured_fit)},
+                 {"definition", c.definition},
+                 {"reproduced", c.reproduced}});
   }
   return j;
 }
@@ -265,11 +268,16 @@ nlohmann::json model_summary_json(const std::vector<SweepRow>& rows, double n_ma
   auto j = nlohmann::json::array();
   auto v = [](double x) { return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x); };
   for (const Summary& x : summarise(rows, n_max)) {
-    j.push_back({{"model", to_string(x.model)}, {"source", to_string(x.source)},
-                 {"max_abs_n5_256", v(x.max_abs_paper)}, {"n_at_max_abs", v(x.n_at_max_abs)},
-                 {"max_abs_n1_nmax", v(x.max_abs_wide)}, {"epicenter_max_rel_median", v(x.rel_epi_median)},
-                 {"rms_mean", v(x.rms_mean)}, {"kv_share_angle_mean", v(x.kv_share_angle)},
-                 {"kv_share_arc_mean", v(x.kv_share_arc)}, {"n_without_instance", x.unavailable}});
+    j.push_back({{"model", to_string(x.model)},
+                 {"source", to_string(x.source)},
+                 {"max_abs_n5_256", v(x.max_abs_paper)},
+                 {"n_at_max_abs", v(x.n_at_max_abs)},
+                 {"max_abs_n1_nmax", v(x.max_abs_wide)},
+                 {"epicenter_max_rel_median", v(x.rel_epi_median)},
+                 {"rms_mean", v(x.rms_mean)},
+                 {"kv_share_angle_mean", v(x.kv_share_angle)},
+                 {"kv_share_arc_mean", v(x.kv_share_arc)},
+                 {"n_without_instance", x.unavailable}});
   }
   return j;
 }

@@ -7,9 +7,9 @@
 namespace fcomb {
 
 struct SourceDistanceRow {
-  std::string item;           // e.g. "f_kub2 paper_fit", "connect paper_precise"
+  std::string item;  // e.g. "f_kub2 paper_fit", "connect paper_precise"
   double n;
-  double coeff_rel = 0.0;     // max over A, B, C of |source - exact| / max(|A|, |B|, |C|) of exact (cubics)
+  double coeff_rel = 0.0;  // max over A, B, C of |source - exact| / max(|A|, |B|, |C|) of exact (cubics)
   // max of |model(source) - model(exact)| over u in [0, min of both tails]: the lobes where both are defined.
   // The tail points move with the coefficients; that shift is reported apart (a shifted cut moves a jump of
   // p(u_tail), which would otherwise swamp the comparison).

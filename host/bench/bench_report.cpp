@@ -22,8 +22,8 @@ std::string throughput_table(const ThroughputResult& r) {
       "|---|---|---|---|---|---|---|\n",
       o.shininess, o.invocations, name(o.distribution), o.iterations, o.repetitions, o.warmup);
   for (const auto& k : r.kernels) {
-    s += fmt::format("| {} | {:.3f} | {:.3f}-{:.3f} | {:.3f} | {:.3f} [{:.3f}, {:.3f}] | {:.3f} | {} |\n", k.kernel.name,
-                     k.time_ns.median * 1e-6, k.time_ns.p25 * 1e-6, k.time_ns.p75 * 1e-6,
+    s += fmt::format("| {} | {:.3f} | {:.3f}-{:.3f} | {:.3f} | {:.3f} [{:.3f}, {:.3f}] | {:.3f} | {} |\n",
+                     k.kernel.name, k.time_ns.median * 1e-6, k.time_ns.p25 * 1e-6, k.time_ns.p75 * 1e-6,
                      k.evaluations_per_second * 1e-9, k.ratio_to_pow.median, k.ratio_to_pow.p25, k.ratio_to_pow.p75,
                      k.net_ratio_to_pow.median, k.kernel.note);
   }
@@ -52,18 +52,19 @@ std::string host_cost_table(const BenchReport& r) {
 std::string scaling_table(const BenchReport& r) {
   std::string s = "| kernel | evaluations | median time (ms) | Gevals/s |\n|---|---|---|---|\n";
   for (const auto& p : r.scaling) {
-    s += fmt::format("| {} | 2^{:.0f} | {:.3f} | {:.3f} |\n", p.kernel, std::log2(p.evaluations), p.time_ns.median * 1e-6,
-                     p.evaluations_per_second * 1e-9);
+    s += fmt::format("| {} | 2^{:.0f} | {:.3f} | {:.3f} |\n", p.kernel, std::log2(p.evaluations),
+                     p.time_ns.median * 1e-6, p.evaluations_per_second * 1e-9);
   }
   return s;
 }
 
 std::string fragment_table(const std::vector<FragmentResult>& rows) {
-  std::string s = "| scene | model | size | GPU time (ms, median) | IQR | time / pow (median [IQR]) |\n|---|---|---|---|---|---|\n";
+  std::string s =
+      "| scene | model | size | GPU time (ms, median) | IQR | time / pow (median [IQR]) |\n|---|---|---|---|---|---|\n";
   for (const auto& f : rows) {
-    s += fmt::format("| {} | {} | {}x{} | {:.3f} | {:.3f}-{:.3f} | {:.3f} [{:.3f}, {:.3f}] |\n", f.scene, f.model, f.width,
-                     f.height, f.gpu_ms.median, f.gpu_ms.p25, f.gpu_ms.p75, f.ratio_to_pow.median, f.ratio_to_pow.p25,
-                     f.ratio_to_pow.p75);
+    s += fmt::format("| {} | {} | {}x{} | {:.3f} | {:.3f}-{:.3f} | {:.3f} [{:.3f}, {:.3f}] |\n", f.scene, f.model,
+                     f.width, f.height, f.gpu_ms.median, f.gpu_ms.p25, f.gpu_ms.p75, f.ratio_to_pow.median,
+                     f.ratio_to_pow.p25, f.ratio_to_pow.p75);
   }
   return s;
 }
@@ -72,31 +73,45 @@ nlohmann::json to_json(const BenchReport& r) {
   nlohmann::json j = {{"device", r.device}, {"driver", r.driver}};
   for (const auto& t : r.throughput) {
     nlohmann::json jt = {{"distribution", name(t.options.distribution)}, {"shininess", t.options.shininess},
-                         {"invocations", t.options.invocations}, {"iterations", t.options.iterations},
-                         {"repetitions", t.options.repetitions}, {"warmup", t.options.warmup}};
+                         {"invocations", t.options.invocations},         {"iterations", t.options.iterations},
+                         {"repetitions", t.options.repetitions},         {"warmup", t.options.warmup}};
     for (const auto& k : t.kernels) {
-      jt["kernels"].push_back({{"name", k.kernel.name}, {"note", k.kernel.note}, {"fp16", k.kernel.fp16},
-                               {"time_ns", stats_json(k.time_ns)}, {"ratio_to_pow", stats_json(k.ratio_to_pow)},
+      jt["kernels"].push_back({{"name", k.kernel.name},
+                               {"note", k.kernel.note},
+                               {"fp16", k.kernel.fp16},
+                               {"time_ns", stats_json(k.time_ns)},
+                               {"ratio_to_pow", stats_json(k.ratio_to_pow)},
                                {"net_ratio_to_pow", stats_json(k.net_ratio_to_pow)},
-                               {"evaluations_per_second", k.evaluations_per_second}, {"checksum", k.checksum}});
+                               {"evaluations_per_second", k.evaluations_per_second},
+                               {"checksum", k.checksum}});
     }
     j["throughput"].push_back(jt);
   }
   for (const auto& p : r.scaling) {
-    j["scaling"].push_back({{"kernel", p.kernel}, {"evaluations", p.evaluations}, {"time_ns", stats_json(p.time_ns)},
+    j["scaling"].push_back({{"kernel", p.kernel},
+                            {"evaluations", p.evaluations},
+                            {"time_ns", stats_json(p.time_ns)},
                             {"evaluations_per_second", p.evaluations_per_second}});
   }
   for (const auto& [model, c] : r.op_counts) {
-    j["op_counts"][model] = {{"add_mul", c.add_mul}, {"fma", c.fma}, {"div", c.div}, {"min_max_clamp", c.min_max_clamp},
-                             {"transcendental", c.transcendental}, {"compare", c.compare}, {"select", c.select},
-                             {"branch", c.branch}, {"convert", c.convert}, {"total", c.total()}};
+    j["op_counts"][model] = {{"add_mul", c.add_mul},
+                             {"fma", c.fma},
+                             {"div", c.div},
+                             {"min_max_clamp", c.min_max_clamp},
+                             {"transcendental", c.transcendental},
+                             {"compare", c.compare},
+                             {"select", c.select},
+                             {"branch", c.branch},
+                             {"convert", c.convert},
+                             {"total", c.total()}};
   }
   auto fragment_json = [](const FragmentResult& f) {
     nlohmann::json t = stats_json(f.gpu_ms);
     for (auto* v : {&t["median"], &t["p25"], &t["p75"], &t["min"], &t["max"]}) *v = v->get<double>() * 1e6;
-    return nlohmann::json{{"scene", f.scene}, {"name", f.model}, {"kernel", f.model}, {"width", f.width},
+    return nlohmann::json{{"scene", f.scene},   {"name", f.model},
+                          {"kernel", f.model},  {"width", f.width},
                           {"height", f.height}, {"pixels", static_cast<double>(f.width) * f.height},
-                          {"time_ns", t}, {"ratio_to_pow", stats_json(f.ratio_to_pow)}};
+                          {"time_ns", t},       {"ratio_to_pow", stats_json(f.ratio_to_pow)}};
   };
   for (const auto& f : r.fragment) j["fragment"].push_back(fragment_json(f));
   for (const auto& f : r.render_scaling) j["render_scaling"].push_back(fragment_json(f));

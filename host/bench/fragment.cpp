@@ -52,7 +52,9 @@ std::vector<FragmentResult> measure_fragment(const vk::Device& device, const Fra
   }
   std::vector<std::vector<double>> ms(o.models.size());
   for (uint32_t rep = 0; rep < o.warmup + o.repetitions; ++rep) {
-    if (o.progress) o.progress(fmt::format("{} {}x{}, repetition {}/{}", fs.name, o.width, o.height, rep + 1, o.warmup + o.repetitions));
+    if (o.progress)
+      o.progress(
+          fmt::format("{} {}x{}, repetition {}/{}", fs.name, o.width, o.height, rep + 1, o.warmup + o.repetitions));
     for (std::size_t k = 0; k < o.models.size(); ++k) {
       const std::size_t m = (k + rep) % o.models.size();  // rotate the order
       const double gpu = renderer.render(frame.settings, plans[m]).timings.gpu_ms;

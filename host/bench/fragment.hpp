@@ -13,9 +13,9 @@
 namespace fcomb::bench {
 
 struct FragmentScene {
-  std::string name;               // "fullscreen" or "teapot"
-  std::filesystem::path path;     // glTF file
-  bool fill_frame = false;        // camera inside the sphere's silhouette: every pixel is shaded once
+  std::string name;            // "fullscreen" or "teapot"
+  std::filesystem::path path;  // glTF file
+  bool fill_frame = false;     // camera inside the sphere's silhouette: every pixel is shaded once
 };
 
 struct FragmentOptions {

@@ -25,8 +25,8 @@ constexpr Formulation kFormulations[] = {
 constexpr int kEmpty = 100;
 
 Kernel kernel_of(const CatalogueEntry& e, bool fp16) {
-  Kernel k{std::string(e.name) + (fp16 ? "_f16" : ""), e.glsl_id, fp16, e.model.value_or(Model::blinn_phong),
-           std::string(fp16 ? "float16" : e.note), e.is_pieces(), e.is_brdf()};
+  Kernel k{std::string(e.name) + (fp16 ? "_f16" : ""), e.glsl_id,     fp16,       e.model.value_or(Model::blinn_phong),
+           std::string(fp16 ? "float16" : e.note),     e.is_pieces(), e.is_brdf()};
   k.label = std::string(e.label) + (fp16 ? " fp16" : "");
   return k;
 }

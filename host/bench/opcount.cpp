@@ -24,28 +24,46 @@ OpCounts count_ops(std::span<const uint32_t> words) {
         if (operands[2] == glsl_set) {
           switch (operands[3]) {
             case GLSLstd450Fma: ++c.fma; break;
-            case GLSLstd450FMin: case GLSLstd450FMax: case GLSLstd450FClamp: case GLSLstd450NMin:
-            case GLSLstd450NMax: case GLSLstd450NClamp: case GLSLstd450FAbs:
-            case GLSLstd450SClamp: case GLSLstd450SMin: case GLSLstd450SMax:
-            case GLSLstd450UClamp: case GLSLstd450UMin: case GLSLstd450UMax: ++c.min_max_clamp; break;
-            case GLSLstd450Pow: case GLSLstd450Exp: case GLSLstd450Exp2: case GLSLstd450Log: case GLSLstd450Log2:
-            case GLSLstd450Sqrt: case GLSLstd450InverseSqrt: case GLSLstd450Sin: case GLSLstd450Cos:
-              ++c.transcendental;
-              break;
+            case GLSLstd450FMin:
+            case GLSLstd450FMax:
+            case GLSLstd450FClamp:
+            case GLSLstd450NMin:
+            case GLSLstd450NMax:
+            case GLSLstd450NClamp:
+            case GLSLstd450FAbs:
+            case GLSLstd450SClamp:
+            case GLSLstd450SMin:
+            case GLSLstd450SMax:
+            case GLSLstd450UClamp:
+            case GLSLstd450UMin:
+            case GLSLstd450UMax: ++c.min_max_clamp; break;
+            case GLSLstd450Pow:
+            case GLSLstd450Exp:
+            case GLSLstd450Exp2:
+            case GLSLstd450Log:
+            case GLSLstd450Log2:
+            case GLSLstd450Sqrt:
+            case GLSLstd450InverseSqrt:
+            case GLSLstd450Sin:
+            case GLSLstd450Cos: ++c.transcendental; break;
             default: break;
           }
         }
         break;
-      case spv::OpFAdd: case spv::OpFSub: case spv::OpFMul: case spv::OpFNegate: case spv::OpVectorTimesScalar:
-        ++c.add_mul;
-        break;
+      case spv::OpFAdd:
+      case spv::OpFSub:
+      case spv::OpFMul:
+      case spv::OpFNegate:
+      case spv::OpVectorTimesScalar: ++c.add_mul; break;
       case spv::OpFDiv: ++c.div; break;
       case spv::OpSelect: ++c.select; break;
-      case spv::OpBranchConditional: case spv::OpSwitch: ++c.branch; break;
-      case spv::OpFConvert: case spv::OpConvertFToS: case spv::OpConvertSToF: case spv::OpConvertFToU:
-      case spv::OpConvertUToF:
-        ++c.convert;
-        break;
+      case spv::OpBranchConditional:
+      case spv::OpSwitch: ++c.branch; break;
+      case spv::OpFConvert:
+      case spv::OpConvertFToS:
+      case spv::OpConvertSToF:
+      case spv::OpConvertFToU:
+      case spv::OpConvertUToF: ++c.convert; break;
       default:
         if (op >= spv::OpFOrdEqual && op <= spv::OpFUnordGreaterThanEqual) ++c.compare;
         break;

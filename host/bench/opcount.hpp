@@ -20,7 +20,9 @@ struct OpCounts {
   int branch = 0;          // OpBranchConditional, OpSwitch
   int convert = 0;         // FConvert (float16 <-> float32), ConvertFToS/SToF/FToU/UToF (F_PIECES' index)
   // Not counted: loads (F_PIECES' computed-index read of its coefficients is in the timing, not here).
-  int total() const { return add_mul + fma + div + min_max_clamp + transcendental + compare + select + branch + convert; }
+  int total() const {
+    return add_mul + fma + div + min_max_clamp + transcendental + compare + select + branch + convert;
+  }
 };
 
 // Throws std::invalid_argument for a malformed module.

@@ -25,7 +25,8 @@ BenchPlan make_plan(BenchOptions o) {
     plan.kernels = all_kernels(true);
   } else {
     for (const char* required : {"empty", "blinn_phong"}) {
-      if (std::find(o.kernels.begin(), o.kernels.end(), required) == o.kernels.end()) o.kernels.insert(o.kernels.begin(), required);
+      if (std::find(o.kernels.begin(), o.kernels.end(), required) == o.kernels.end())
+        o.kernels.insert(o.kernels.begin(), required);
     }
     for (const auto& name : o.kernels) {
       auto k = find_kernel(name);
@@ -89,12 +90,11 @@ BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const Benc
   }
   if (o.fragment) {
     // Fragment cost: a full-screen shading pass (inside a sphere's silhouette) and the Teapot, 1 sample per pixel.
-    const std::vector<std::string> models{"blinn_phong", "schlick", "spherical_gaussian", "f_kv", "f_kub", "f_kub2",
-                                          "f_comb", "f_comb_fit", "f_comb_minimax"};
+    const std::vector<std::string> models{"blinn_phong", "schlick", "spherical_gaussian", "f_kv",          "f_kub",
+                                          "f_kub2",      "f_comb",  "f_comb_fit",         "f_comb_minimax"};
     const uint32_t size = o.quick ? 128 : 1024;
-    for (const FragmentScene& scene :
-         {FragmentScene{"fullscreen", fs::path(o.assets) / "sphere.gltf", true},
-          FragmentScene{"teapot", fs::path(o.assets) / "teapot.gltf", false}}) {
+    for (const FragmentScene& scene : {FragmentScene{"fullscreen", fs::path(o.assets) / "sphere.gltf", true},
+                                       FragmentScene{"teapot", fs::path(o.assets) / "teapot.gltf", false}}) {
       FragmentOptions f;
       f.models = models;
       f.shininess = o.shininess;

@@ -20,17 +20,17 @@ struct BenchOptions {
   std::vector<std::string> kernels;  // kernel names; empty: all (empty and blinn_phong are always added)
   std::vector<Distribution> distributions{Distribution::coherent, Distribution::divergent};
   double shininess = 80.0;
-  uint32_t invocations = 1u << 18;   // per throughput dispatch, 64 evaluations each
-  uint32_t repetitions = 15;         // timed throughput repetitions
-  bool quick = false;                // a smoke test: 2^12 invocations, 3 repetitions, short sweeps, small frames
-  bool scaling = true;               // the throughput-against-work and render-against-resolution sweeps
-  bool fragment = true;              // the fragment (render) measurements
-  std::filesystem::path assets;      // folder with sphere.gltf and teapot.gltf
+  uint32_t invocations = 1u << 18;  // per throughput dispatch, 64 evaluations each
+  uint32_t repetitions = 15;        // timed throughput repetitions
+  bool quick = false;               // a smoke test: 2^12 invocations, 3 repetitions, short sweeps, small frames
+  bool scaling = true;              // the throughput-against-work and render-against-resolution sweeps
+  bool fragment = true;             // the fragment (render) measurements
+  std::filesystem::path assets;     // folder with sphere.gltf and teapot.gltf
 };
 
 struct BenchPlan {
-  BenchOptions options;              // with --quick's invocations and repetitions applied
-  std::vector<Kernel> kernels;       // resolved; float16 ones are dropped by run_plan on a device without it
+  BenchOptions options;         // with --quick's invocations and repetitions applied
+  std::vector<Kernel> kernels;  // resolved; float16 ones are dropped by run_plan on a device without it
 };
 
 // Throws fcomb::DomainError for an unknown kernel name.
@@ -48,8 +48,8 @@ enum class BenchSection {
 };
 
 struct BenchProgress {
-  std::function<void(const std::string&)> message;                  // a progress line; may be empty
-  std::function<void(BenchSection, const BenchReport&)> section;    // a section is complete; may be empty
+  std::function<void(const std::string&)> message;                // a progress line; may be empty
+  std::function<void(BenchSection, const BenchReport&)> section;  // a section is complete; may be empty
 };
 
 // Render errors (an unreadable scene in `assets`) throw render::InputError; Vulkan failures vk::Error.

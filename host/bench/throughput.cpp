@@ -85,8 +85,8 @@ ThroughputResult measure_throughput(const vk::Device& device, const ThroughputOp
     desc.spec.add(0, static_cast<int32_t>(k.model_id)).add(1, kLocalSize).add(2, static_cast<int32_t>(o.iterations));
     p.pipeline = std::make_unique<vk::ComputePipeline>(device, *p.shader, desc);
     const VkDeviceSize offset = prepared.size() * o.invocations * sizeof(float);
-    p.set = p.pipeline->allocate_set({in, *p.lobe,
-                                      vk::BufferRange(out.handle(), offset, o.invocations * sizeof(float))});
+    p.set =
+        p.pipeline->allocate_set({in, *p.lobe, vk::BufferRange(out.handle(), offset, o.invocations * sizeof(float))});
     prepared.push_back(std::move(p));
   }
 

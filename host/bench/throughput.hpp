@@ -18,23 +18,23 @@ enum class Distribution {
 };
 
 struct ThroughputOptions {
-  std::vector<Kernel> kernels;        // must include "blinn_phong" for ratios and "empty" for net cost
+  std::vector<Kernel> kernels;  // must include "blinn_phong" for ratios and "empty" for net cost
   double shininess = 80.0;
   uint32_t invocations = 1u << 18;
-  uint32_t iterations = 64;           // evaluations per invocation
+  uint32_t iterations = 64;  // evaluations per invocation
   uint32_t repetitions = 15;
-  uint32_t warmup = 2;                // repetitions run and discarded first
+  uint32_t warmup = 2;  // repetitions run and discarded first
   Distribution distribution = Distribution::coherent;
   std::function<void(const std::string&)> progress;  // may be empty
 };
 
 struct KernelResult {
   Kernel kernel;
-  Stats time_ns;           // per dispatch
-  Stats ratio_to_pow;      // time / blinn_phong's time in the same repetition
-  Stats net_ratio_to_pow;  // (time - empty) / (pow - empty), same repetition
+  Stats time_ns;                        // per dispatch
+  Stats ratio_to_pow;                   // time / blinn_phong's time in the same repetition
+  Stats net_ratio_to_pow;               // (time - empty) / (pow - empty), same repetition
   double evaluations_per_second = 0.0;  // at the median time
-  double checksum = 0.0;   // sum of the results: proves the work was done and not optimised out
+  double checksum = 0.0;                // sum of the results: proves the work was done and not optimised out
 };
 
 struct ThroughputResult {

@@ -58,7 +58,8 @@ int run(const AnalyzeOptions& o) {
       "\n## Every model against exact Blinn-Phong c^n\n\n" + model_summary_markdown(rows, o.n_max) +
       "\n## Coefficient sources against the exact solve\n\n" + source_distance_markdown(distances) +
       "\n## Which model an error budget picks (cheapest within the budget; compute cost relative to pow on "
-      "lavapipe in brackets)\n\n" + budget_markdown(rows, kBudgets, kBudgetNs);
+      "lavapipe in brackets)\n\n" +
+      budget_markdown(rows, kBudgets, kBudgetNs);
   std::fputs(markdown.c_str(), stdout);
 
   progress("writing " + out.string());
@@ -68,12 +69,12 @@ int run(const AnalyzeOptions& o) {
   write_file_atomically(out / "curves.csv", curves_csv({36.0, 70.0, 80.0}));
   write_file_atomically(out / "connect.csv", connect_csv());
   write_file_atomically(out / "near_connect.csv", near_connect_csv({36.0, 70.0, 80.0, 150.0}));
-  const nlohmann::json summary = {{"paper_claims", claims_json(claims)},
-                                  {"error_budget", budget_json(rows, kBudgets, kBudgetNs)},
-                                  {"models", model_summary_json(rows, o.n_max)},
-                                  {"n_max", o.n_max},
-                                  {"files", {"analyze.md", "metrics.csv", "sources.csv", "curves.csv", "connect.csv",
-                                             "near_connect.csv"}}};
+  const nlohmann::json summary = {
+      {"paper_claims", claims_json(claims)},
+      {"error_budget", budget_json(rows, kBudgets, kBudgetNs)},
+      {"models", model_summary_json(rows, o.n_max)},
+      {"n_max", o.n_max},
+      {"files", {"analyze.md", "metrics.csv", "sources.csv", "curves.csv", "connect.csv", "near_connect.csv"}}};
   write_file_atomically(out / "analyze.json", summary.dump(2) + "\n");
   if (!o.json_path.empty()) write_file_atomically(o.json_path, summary.dump(2) + "\n");
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -73,10 +73,12 @@ int run(const BenchCliOptions& o) {
         std::printf("fragment cost (one sample per pixel):\n\n%s\n", bench::fragment_table(report.fragment).c_str());
         break;
       case bench::BenchSection::render_scaling:
-        std::printf("render time against resolution (Teapot):\n\n%s\n", bench::fragment_table(report.render_scaling).c_str());
+        std::printf("render time against resolution (Teapot):\n\n%s\n",
+                    bench::fragment_table(report.render_scaling).c_str());
         break;
       case bench::BenchSection::op_counts:
-        std::printf("instructions in optimised SPIR-V (glslc -O), per evaluation:\n\n%s\n", bench::op_count_table(report).c_str());
+        std::printf("instructions in optimised SPIR-V (glslc -O), per evaluation:\n\n%s\n",
+                    bench::op_count_table(report).c_str());
         break;
       case bench::BenchSection::host_cost:
         std::printf("host cost of one material's coefficients (n = %g):\n\n%s\n", o.shininess,

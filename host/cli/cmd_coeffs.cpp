@@ -38,8 +38,8 @@ nlohmann::json cubic_json(const CubicCoefficients& k) {
 
 void print_cubic(const CubicCoefficients& k) {
   fmt::print("  paper form  A = {:.17g}  B = {:.17g}  C = {:.17g}\n", k.A, k.B, k.C);
-  fmt::print("  u form      b0 = {:.17g}  b1 = {:.17g}  b2 = {:.17g}  b3 = {:.17g}   (u = n (1 - c))\n", k.b[0],
-             k.b[1], k.b[2], k.b[3]);
+  fmt::print("  u form      b0 = {:.17g}  b1 = {:.17g}  b2 = {:.17g}  b3 = {:.17g}   (u = n (1 - c))\n", k.b[0], k.b[1],
+             k.b[2], k.b[3]);
   fmt::print("  tail        u_tail = {:.17g}  (c = {:.9f}, {:.4f} deg; 0 beyond)\n", k.u_tail, 1.0 - k.u_tail / k.n,
              degrees(angle_from_u(k.u_tail, k.n)));
 }
@@ -62,8 +62,8 @@ void print_minimax(const MinimaxFcomb& x) {
   fmt::print("  peak        q = 1 + a1 u + a2 u^2 for u <= u_junction = {:.17g}  (c = {:.9f})\n", x.u_junction,
              1.0 - x.u_junction / x.n);
   fmt::print("              a1 = {:.17g}  a2 = {:.17g}\n", x.q[1], x.q[2]);
-  fmt::print("  falloff     b0 = {:.17g}  b1 = {:.17g}  b2 = {:.17g}  b3 = {:.17g}   (u = n (1 - c))\n", x.b[0],
-             x.b[1], x.b[2], x.b[3]);
+  fmt::print("  falloff     b0 = {:.17g}  b1 = {:.17g}  b2 = {:.17g}  b3 = {:.17g}   (u = n (1 - c))\n", x.b[0], x.b[1],
+             x.b[2], x.b[3]);
   fmt::print("  tail        u_tail = {:.17g}  (c = {:.9f}, {:.4f} deg; 0 beyond)\n", x.u_tail, 1.0 - x.u_tail / x.n,
              degrees(angle_from_u(x.u_tail, x.n)));
   fmt::print("  error       max |F - c^n| = {:.6g}  junction jump = {:.6g}  tail jump = {:.6g}\n", x.max_error,
@@ -77,8 +77,8 @@ int run(const CoeffsOptions& o) {
   if (!o.connect_source.empty()) {
     connect = parse_connect_source(o.connect_source);
     if (!connect) {
-      throw DomainError("--connect-source must be exact, paper_precise or paper_simplified, not '" +
-                        o.connect_source + "'");
+      throw DomainError("--connect-source must be exact, paper_precise or paper_simplified, not '" + o.connect_source +
+                        "'");
     }
   }
   std::vector<Model> models;
@@ -103,9 +103,10 @@ int run(const CoeffsOptions& o) {
       j = cubic_json(*k);
     } else if (const auto* p = inst.comb()) {
       const double angle = angle_from_u(p->u_connect, p->n);
-      fmt::print("  F_KV for u <= u_connect = {:.17g}  (connect = {:.9f} rad = {:.4f} deg, cos = {:.9f}; "
-                 "connect source {})\n",
-                 p->u_connect, angle, degrees(angle), 1.0 - p->u_connect / p->n, to_string(p->connect_source));
+      fmt::print(
+          "  F_KV for u <= u_connect = {:.17g}  (connect = {:.9f} rad = {:.4f} deg, cos = {:.9f}; "
+          "connect source {})\n",
+          p->u_connect, angle, degrees(angle), 1.0 - p->u_connect / p->n, to_string(p->connect_source));
       fmt::print("  F_KUB2 beyond:\n");
       print_cubic(p->kub2);
       j = {{"u_connect", p->u_connect},

@@ -78,8 +78,8 @@ int run(const CompareCliOptions& o) {
   render::CompareProgress progress;
   progress.rendering = [&] {
     std::fprintf(stderr, "fcomb compare: %s (%zu instances, %zu materials) on %s, %ux%u, %ux MSAA, %zu models\n",
-                 c.scene.c_str(), scene.instances.size(), scene.materials.size(), device.info().name.c_str(),
-                 c.width, c.height, static_cast<uint32_t>(samples), count);
+                 c.scene.c_str(), scene.instances.size(), scene.materials.size(), device.info().name.c_str(), c.width,
+                 c.height, static_cast<uint32_t>(samples), count);
   };
   progress.rendered = [&](std::size_t i, const render::CompareRun& r) {
     std::fprintf(stderr, "fcomb compare: [%zu/%zu] %s (%s): %.1f ms (pipeline %.1f ms)\n", i + 1, count,

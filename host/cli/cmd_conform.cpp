@@ -75,7 +75,8 @@ Command add_conform_command(CLI::App& app) {
   sub->add_option("--shininess", o->shininess, "shininess samples over [1, 10000] (default 64, plus the hard ones)")
       ->check(CLI::NonNegativeNumber);
   // CLI11 2.3 reads "-1" into a size_t by wrapping it to SIZE_MAX; the validator sees the text first.
-  sub->add_option("--worst", o->worst, "offending inputs listed per variant (default 5)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--worst", o->worst, "offending inputs listed per variant (default 5)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_flag("--validation", o->validation, "enable the Vulkan validation layers; any message fails the run");
   return [o] { return run(*o); };
 }

@@ -27,9 +27,13 @@ int run(const std::string& json_path) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& d : devices) {
     std::printf("%s\n", vk::describe(d).c_str());
-    j.push_back({{"index", d.index}, {"name", d.name}, {"type", vk::device_type_name(d.type)},
-                 {"driver_id", vk::driver_id_name(d.driver_id)}, {"driver_info", d.driver_info},
-                 {"api_version", vk::version_string(d.api_version)}, {"conformant", d.conformant()}});
+    j.push_back({{"index", d.index},
+                 {"name", d.name},
+                 {"type", vk::device_type_name(d.type)},
+                 {"driver_id", vk::driver_id_name(d.driver_id)},
+                 {"driver_info", d.driver_info},
+                 {"api_version", vk::version_string(d.api_version)},
+                 {"conformant", d.conformant()}});
   }
   if (!json_path.empty()) write_file_atomically(json_path, j.dump(2) + "\n");
   return kExitOk;

@@ -51,9 +51,10 @@ int run(ExportBrdfOptions o) {
     }
     const auto m = parse_model(name);
     if (!m || !brdf::is_exportable(*m)) {
-      throw DomainError(fmt::format("export-brdf: --model must be f_kv, f_kub, f_kub2, f_comb, f_comb_minimax or "
-                                    "all, not '{}'",
-                                    name));
+      throw DomainError(
+          fmt::format("export-brdf: --model must be f_kv, f_kub, f_kub2, f_comb, f_comb_minimax or "
+                      "all, not '{}'",
+                      name));
     }
     models.push_back(*m);
   }
@@ -83,7 +84,8 @@ Command add_export_brdf_command(CLI::App& app) {
   auto o = std::make_shared<ExportBrdfOptions>();
   CLI::App* sub = app.add_subcommand("export-brdf", "write Disney BRDF Explorer .brdf files (n as a slider)");
   sub->add_option("--out", o->out, "folder for fcomb_<model>.brdf")->required();
-  sub->add_option("--model", o->models, "f_kv | f_kub | f_kub2 | f_comb | f_comb_minimax | all (repeatable; default all)");
+  sub->add_option("--model", o->models,
+                  "f_kv | f_kub | f_kub2 | f_comb | f_comb_minimax | all (repeatable; default all)");
   sub->add_option("--source", o->source,
                   "exact | paper_closed_form | paper_fit (default exact; the paper's sources for n in [5, 256] "
                   "where its fits or junction formulas are used)");

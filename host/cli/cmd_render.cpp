@@ -78,8 +78,9 @@ int run(const RenderCliOptions& o) {
   const vk::Device& device = session.device();
   const VkSampleCountFlagBits samples = session.samples;
   const double session_ms = ms_since(t);
-  if (c.verbose) std::fprintf(stderr, "device: %s, %ux%u, %ux MSAA\n", device.info().name.c_str(), c.width, c.height,
-                              static_cast<uint32_t>(samples));
+  if (c.verbose)
+    std::fprintf(stderr, "device: %s, %ux%u, %ux MSAA\n", device.info().name.c_str(), c.width, c.height,
+                 static_cast<uint32_t>(samples));
 
   const render::PreparedFrame frame = render::prepare_frame(scene, frame_options);
   t = Clock::now();
@@ -107,16 +108,16 @@ int run(const RenderCliOptions& o) {
     j["source"] = c.source;
     j["normalize"] = c.normalize;
     j["shading"] = render::plan_json(scene, plan);
-    j["timings_ms"] = {{"load", load_ms},
-                       {"coefficients", coefficients_ms},
-                       {"vulkan_setup", session_ms},
-                       {"upload", upload_ms},
-                       {"pipelines", result.timings.pipelines_ms},
-                       {"render_gpu", result.timings.gpu_ms < 0 ? nlohmann::json(nullptr)
-                                                                : nlohmann::json(result.timings.gpu_ms)},
-                       {"render_submit_readback", result.timings.submit_ms},
-                       {"write", write_ms},
-                       {"total", ms_since(total_start)}};
+    j["timings_ms"] = {
+        {"load", load_ms},
+        {"coefficients", coefficients_ms},
+        {"vulkan_setup", session_ms},
+        {"upload", upload_ms},
+        {"pipelines", result.timings.pipelines_ms},
+        {"render_gpu", result.timings.gpu_ms < 0 ? nlohmann::json(nullptr) : nlohmann::json(result.timings.gpu_ms)},
+        {"render_submit_readback", result.timings.submit_ms},
+        {"write", write_ms},
+        {"total", ms_since(total_start)}};
     j["validation"] = c.validation;
     j["validation_messages"] = messages;
     outputs.write_text(c.json_path, j.dump(2) + "\n");
@@ -141,7 +142,8 @@ Command add_render_command(CLI::App& app) {
   sub->add_option("--out", o->out, "output image: .png (8-bit sRGB) or .exr (float linear)")->required();
   o->model_opt = sub->add_option("--model", o->model,
                                  "specular model for every material (default f_comb, or extras.fcomb.model per "
-                                 "material): " + render::shading_model_names());
+                                 "material): " +
+                                     render::shading_model_names());
   o->max_error_opt = sub->add_option("--max-error", o->max_error,
                                      "per material, the cheapest model whose max abs error at its n is within this "
                                      "budget (e.g. 0.01); excludes --model");

@@ -64,8 +64,10 @@ void copy_into(const fs::path& from, const fs::path& to) {
 int run(const ReportOptions& o) {
   const fs::path out = o.out, data = out / "data";
   const std::string self = fs::read_symlink("/proc/self/exe").string();
-  for (const auto& [given, what] : {std::pair{o.analyze_dir, "--analyze"}, {o.conform_json, "--conform"}, {o.bench_json, "--bench"}}) {
-    if (!given.empty() && !fs::exists(given)) throw DomainError(fmt::format("{} {}: no such file or folder", what, given));
+  for (const auto& [given, what] :
+       {std::pair{o.analyze_dir, "--analyze"}, {o.conform_json, "--conform"}, {o.bench_json, "--bench"}}) {
+    if (!given.empty() && !fs::exists(given))
+      throw DomainError(fmt::format("{} {}: no such file or folder", what, given));
   }
   const std::string script = FCOMB_SOURCE_DIR "/tools/report.py";
   if (!fs::exists(o.python) || !fs::exists(script)) {
@@ -112,7 +114,8 @@ int run(const ReportOptions& o) {
   }
   write_file_atomically(data / "catalogue.json", catalogue.dump(1) + "\n");
   const int rc = run_child({o.python, script, out.string()}, data / "report.log");
-  if (rc != 0) throw OutputError(fmt::format("tools/report.py failed with {} (see {})", rc, (data / "report.log").string()));
+  if (rc != 0)
+    throw OutputError(fmt::format("tools/report.py failed with {} (see {})", rc, (data / "report.log").string()));
   std::printf("report: %s/README.md\n", out.string().c_str());
   return kExitOk;
 }

@@ -69,8 +69,8 @@ int run(const ViewCliOptions& o) {
   const render::Scene scene = render::load_scene(c.scene);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "fcomb view: warning: %s\n", w.c_str());
   vo.scene_label = scene.name;
-  (void)render::plan_shading(scene, vo.shading);     // bad n / source fail before a window opens
-  (void)render::prepare_frame(scene, vo.frame);      // bad camera / light / ambient too
+  (void)render::plan_shading(scene, vo.shading);  // bad n / source fail before a window opens
+  (void)render::prepare_frame(scene, vo.frame);   // bad camera / light / ambient too
 
   // The screenshot and the --json appear together or not at all; staged now, an unwritable one fails first.
   StagedOutputs outputs;
@@ -136,9 +136,11 @@ Command add_view_command(CLI::App& app) {
   render::add_common_options(*sub, o->common);
   o->model_opt = sub->add_option("--model", o->model,
                                  "specular model at start for every material (default f_comb, or extras.fcomb.model "
-                                 "per material): " + render::shading_model_names());
-  sub->add_option("--frames", o->frames, "quit after this many presented frames, drawn back to back (default: run "
-                                         "until closed, drawing only on input)");
+                                 "per material): " +
+                                     render::shading_model_names());
+  sub->add_option("--frames", o->frames,
+                  "quit after this many presented frames, drawn back to back (default: run "
+                  "until closed, drawing only on input)");
   sub->add_option("--screenshot", o->screenshot,
                   "at exit, write the last presented image, read back from the swapchain, as PNG");
   sub->add_flag("--no-overlay", o->no_overlay, "no text on screen (model, n, frame time)");

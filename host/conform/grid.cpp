@@ -14,12 +14,14 @@ Grid make_grid(std::size_t cosine_count, std::size_t shininess_count) {
   constexpr std::size_t kMaxPairs = std::size_t{1} << 26;
   if (cosine_count < 2 || shininess_count < 2) throw std::invalid_argument("conformance grid needs >= 2 cosines and n");
   if (cosine_count > kMaxPairs / shininess_count) {
-    throw std::invalid_argument(fmt::format("conformance grid of {} x {} is over 2^26 pairs", cosine_count, shininess_count));
+    throw std::invalid_argument(
+        fmt::format("conformance grid of {} x {} is over 2^26 pairs", cosine_count, shininess_count));
   }
   Grid g;
   const std::size_t by_angle = cosine_count / 2, by_t = cosine_count - by_angle;
   for (std::size_t i = 0; i < by_angle; ++i) {
-    g.cosines.push_back(static_cast<float>(std::cos(0.5 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(by_angle - 1))));
+    g.cosines.push_back(static_cast<float>(
+        std::cos(0.5 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(by_angle - 1))));
   }
   for (std::size_t i = 0; i < by_t; ++i) {
     const double t = std::pow(10.0, -7.0 + 7.0 * static_cast<double>(i) / static_cast<double>(by_t - 1));
@@ -32,11 +34,12 @@ Grid make_grid(std::size_t cosine_count, std::size_t shininess_count) {
     g.cosines.push_back(c);
   }
   for (std::size_t i = 0; i < shininess_count; ++i) {
-    g.shininess.push_back(static_cast<float>(std::pow(10.0, 4.0 * static_cast<double>(i) / static_cast<double>(shininess_count - 1))));
+    g.shininess.push_back(
+        static_cast<float>(std::pow(10.0, 4.0 * static_cast<double>(i) / static_cast<double>(shininess_count - 1))));
   }
   g.hard_shininess_begin = g.shininess.size();
-  for (float n : {1.0f, std::nextafter(5.0f, 0.0f), 5.0f, 31.999f, 32.0f, 99.999f, 100.0f, 256.0f, 257.0f, 1000.0f,
-                  10000.0f}) {
+  for (float n :
+       {1.0f, std::nextafter(5.0f, 0.0f), 5.0f, 31.999f, 32.0f, 99.999f, 100.0f, 256.0f, 257.0f, 1000.0f, 10000.0f}) {
     g.shininess.push_back(n);
   }
   return g;
@@ -71,7 +74,8 @@ std::vector<float> brdf_tuples() {
   std::vector<float> out;
   const double kMin = 1e-4;  // fcomb::kMinBrdfCosine (cook_torrance.hpp); FCOMB_MIN_BRDF_COSINE in the GLSL
   std::vector<double> polar;
-  for (double deg : {0.0, 10.0, 20.0, 30.0, 45.0, 60.0, 70.0, 80.0, 85.0, 89.0}) polar.push_back(deg * std::numbers::pi / 180.0);
+  for (double deg : {0.0, 10.0, 20.0, 30.0, 45.0, 60.0, 70.0, 80.0, 85.0, 89.0})
+    polar.push_back(deg * std::numbers::pi / 180.0);
   for (double nv : {2.0 * kMin, 1e-5}) polar.push_back(std::acos(nv));
   for (double tv : polar) {
     for (double ph : {0.0, 0.5 * std::numbers::pi, 2.0, std::numbers::pi}) {
@@ -88,9 +92,9 @@ std::vector<float> brdf_tuples() {
   // N.L at the floor and its float neighbours, and below the horizon (must give 0); V fixed at 30 degrees.
   const float fmin = static_cast<float>(kMin);
   const double s30 = std::sin(std::numbers::pi / 6.0), c30 = std::cos(std::numbers::pi / 6.0);
-  for (float nl : {std::nextafter(fmin, 0.0f), fmin, std::nextafter(fmin, 1.0f), 0.5f * fmin, 0x1p-20f, 0.0f, -0.0f,
-                   std::numeric_limits<float>::denorm_min(), -std::numeric_limits<float>::denorm_min(), -1e-4f, -0.3f,
-                   -1.0f}) {
+  for (float nl :
+       {std::nextafter(fmin, 0.0f), fmin, std::nextafter(fmin, 1.0f), 0.5f * fmin, 0x1p-20f, 0.0f, -0.0f,
+        std::numeric_limits<float>::denorm_min(), -std::numeric_limits<float>::denorm_min(), -1e-4f, -0.3f, -1.0f}) {
     // L in the x-z plane opposite V: L = (-sqrt(1 - nl^2), 0, nl), V = (s30, 0, c30).
     const double l = nl;
     const V3 L{-std::sqrt(std::max(0.0, 1.0 - l * l)), 0.0, l}, V{s30, 0.0, c30};

@@ -199,7 +199,8 @@ std::vector<float> run_kernel(const vk::Device& device, std::span<const uint32_t
   });
   // The harness must never pass on inputs other than the ones it meant.
   if (in.download<float>(device).size() != inputs.size() ||
-      !std::ranges::equal(in.download<uint32_t>(device), inputs, {}, {}, [](float f) { return std::bit_cast<uint32_t>(f); })) {
+      !std::ranges::equal(in.download<uint32_t>(device), inputs, {}, {},
+                          [](float f) { return std::bit_cast<uint32_t>(f); })) {
     inputs_intact = false;
   }
   return out.download<float>(device);
@@ -231,7 +232,8 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
   inputs.insert(inputs.end(), lobes.extra_inputs.begin(), lobes.extra_inputs.end());
   const std::size_t input_count = inputs.size() / lobes.stride;
   r.inputs = input_count;
-  const auto spirv = !o.spirv_override.empty() ? std::span<const uint32_t>(o.spirv_override) : gpu::embedded_spirv(lobes.kernel);
+  const auto spirv =
+      !o.spirv_override.empty() ? std::span<const uint32_t>(o.spirv_override) : gpu::embedded_spirv(lobes.kernel);
   const std::vector<float> results =
       run_kernel(device, spirv, o.glsl_model_override.value_or(v.glsl_model), inputs, lobes, inputs_intact);
   const std::vector<float>& ns = lobes.ns;
@@ -279,7 +281,8 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
       if (expected.size() == 1) {
         r.max_abs_vs_reference = std::max(r.max_abs_vs_reference, std::abs(gpu - expected[0].value));
         if (expected[0].value > 0x1p-100) {
-          r.max_rel_vs_reference = std::max(r.max_rel_vs_reference, std::abs(gpu - expected[0].value) / expected[0].value);
+          r.max_rel_vs_reference =
+              std::max(r.max_rel_vs_reference, std::abs(gpu - expected[0].value) / expected[0].value);
         }
       }
       if (brdf) continue;  // no approximation error: a BRDF is not an approximation of c^n
@@ -297,7 +300,8 @@ VariantResult check_variant(const vk::Device& device, const Variant& v, const Gr
       }
     }
   }
-  if (v.precision == Precision::fp32 && !pow_model && !brdf) r.absolute_target_met = r.max_abs_vs_reference <= kAbsoluteTarget;
+  if (v.precision == Precision::fp32 && !pow_model && !brdf)
+    r.absolute_target_met = r.max_abs_vs_reference <= kAbsoluteTarget;
   for (std::size_t i = 0; i < bands.size(); ++i) {
     if (sq_count[i] == 0) continue;
     bands[i].band = Bands::name(i);

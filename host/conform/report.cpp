@@ -71,9 +71,14 @@ std::string worst_offenders(const ConformReport& r) {
 }
 
 nlohmann::json to_json(const ConformReport& r) {
-  nlohmann::json j = {{"device", r.device},     {"driver", r.driver},          {"inputs", r.cosines},
-                      {"shininess", r.shininess}, {"inputs_intact", r.inputs_intact}, {"passed", r.passed()},
-                      {"absolute_target", kAbsoluteTarget}, {"skipped", r.skipped_variants}};
+  nlohmann::json j = {{"device", r.device},
+                      {"driver", r.driver},
+                      {"inputs", r.cosines},
+                      {"shininess", r.shininess},
+                      {"inputs_intact", r.inputs_intact},
+                      {"passed", r.passed()},
+                      {"absolute_target", kAbsoluteTarget},
+                      {"skipped", r.skipped_variants}};
   auto& variants = j["variants"] = nlohmann::json::array();
   for (const auto& v : r.results) {
     nlohmann::json jv = {{"name", v.variant.name},
@@ -87,14 +92,17 @@ nlohmann::json to_json(const ConformReport& r) {
                          {"skipped_n", v.skipped_n},
                          {"either_side", v.either_side},
                          {"other_side", v.other_side},
-                         {"block", v.variant.block == Block::lobe ? "lobe" : v.variant.block == Block::pieces ? "pieces" : "brdf"},
+                         {"block", v.variant.block == Block::lobe     ? "lobe"
+                                   : v.variant.block == Block::pieces ? "pieces"
+                                                                      : "brdf"},
                          {"max_abs_vs_reference", v.max_abs_vs_reference},
                          {"max_rel_vs_reference", v.max_rel_vs_reference},
                          {"max_tolerance_ratio", v.max_tolerance_ratio},
                          {"absolute_target_met", v.absolute_target_met},
                          {"passed", v.passed()}};
     for (const auto& o : v.worst) {
-      jv["worst"].push_back({{"input", o.x}, {"n", o.n}, {"gpu", o.gpu}, {"expected", o.expected}, {"tolerance", o.tolerance}});
+      jv["worst"].push_back(
+          {{"input", o.x}, {"n", o.n}, {"gpu", o.gpu}, {"expected", o.expected}, {"tolerance", o.tolerance}});
       if (!o.tuple.empty()) jv["worst"].back()["tuple"] = o.tuple;
     }
     for (const auto& b : v.bands) {

@@ -9,7 +9,9 @@ namespace fcomb::conform {
 
 namespace {
 
-Block block_of(const CatalogueEntry& e) { return e.is_pieces() ? Block::pieces : e.is_brdf() ? Block::brdf : Block::lobe; }
+Block block_of(const CatalogueEntry& e) {
+  return e.is_pieces() ? Block::pieces : e.is_brdf() ? Block::brdf : Block::lobe;
+}
 
 // The specialization constant: the GLSL id, except for F_PIECES, whose kernel (evaluate_pieces.comp) selects
 // its entry point with it: 0 fcomb_f_pieces, 1 index + fcomb_f_pieces_at from the buffer.

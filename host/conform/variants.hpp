@@ -25,14 +25,15 @@ struct Variant {
   std::string name;  // "f_comb", "f_comb_fit", "f_comb_f16", ...
   int glsl_model;    // FCOMB_MODEL_* passed as the shader's specialization constant (Block::pieces: the entry point)
   Precision precision;
-  std::optional<Model> reference;  // the C++ lobe the result is compared with; none for Block::pieces (the
-                                  // reference is the F_PIECES fit, fcomb::cubic_pieces) and Block::brdf
-                                  // (fcomb::cook_torrance or fcomb::low_abc by glsl_model)
+  std::optional<Model> reference;    // the C++ lobe the result is compared with; none for Block::pieces (the
+                                     // reference is the F_PIECES fit, fcomb::cubic_pieces) and Block::brdf
+                                     // (fcomb::cook_torrance or fcomb::low_abc by glsl_model)
   bool paper_fit_in_shader = false;  // coefficients computed in the shader from n (paper fits, n clamped to [5, 256])
   Block block = Block::lobe;
 };
 
-// fp32: every model plus the in-shader fits variant, f_pieces and the two BRDFs; fp16: the polynomial models but F_PIECES.
+// fp32: every model plus the in-shader fits variant, f_pieces and the two BRDFs; fp16: the polynomial models but
+// F_PIECES.
 std::vector<Variant> all_variants(bool with_fp16);
 std::optional<Variant> find_variant(const std::string& name, bool with_fp16);
 

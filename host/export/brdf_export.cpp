@@ -77,8 +77,7 @@ std::string_view title(Model m) {
 
 std::string_view description(Model m) {
   switch (m) {
-    case Model::f_kv:
-      return "the quadratic 0.786 n c^2 + (1 - 0.786 n) c, clipped at 0 (Romanyuk et al. 2023, sec. 2)";
+    case Model::f_kv: return "the quadratic 0.786 n c^2 + (1 - 0.786 n) c, clipped at 0 (Romanyuk et al. 2023, sec. 2)";
     case Model::f_kub:
       return "the cubic through (0, 0), (L, 1/18), (R, 1/2), (1, 1) (Romanyuk et al. 2023, sec. 2), 0 past its tail";
     case Model::f_kub2:
@@ -108,9 +107,10 @@ std::pair<std::string, std::string> minimax_tables() {
 
 void require_exportable(Model m) {
   if (!is_exportable(m)) {
-    throw DomainError(fmt::format("export-brdf: model {} is not exported (f_kv, f_kub, f_kub2, f_comb, "
-                                  "f_comb_minimax)",
-                                  to_string(m)));
+    throw DomainError(
+        fmt::format("export-brdf: model {} is not exported (f_kv, f_kub, f_kub2, f_comb, "
+                    "f_comb_minimax)",
+                    to_string(m)));
   }
 }
 
@@ -166,9 +166,10 @@ bool is_exportable(Model m) { return std::find(kExportable.begin(), kExportable.
 void require_source(Model m, const Source& s) {
   require_exportable(m);
   if (!supports_source(m, s.coeffs)) {
-    throw DomainError(fmt::format("export-brdf: {} has no coefficient source {} (paper_closed_form: f_kub, f_kub2, "
-                                  "f_comb; paper_fit: f_kub2, f_comb)",
-                                  to_string(m), to_string(s.coeffs)));
+    throw DomainError(
+        fmt::format("export-brdf: {} has no coefficient source {} (paper_closed_form: f_kub, f_kub2, "
+                    "f_comb; paper_fit: f_kub2, f_comb)",
+                    to_string(m), to_string(s.coeffs)));
   }
 }
 

@@ -2,8 +2,8 @@
 //
 // Each file has the shininess n as a slider, and its GLSL computes the model's coefficients from n itself, in
 // float, the way the host does in double for the chosen source (default `exact`): F_KV needs none; F_KUB and
-// F_KUB2 solve their interpolation system (Newton divided differences in u = n (1 - c), nodes from an expm1 series), then the
-// tail rule (the cubic's first minimum, by the quadratic formula on p'); F_COMB adds the exact junction (the
+// F_KUB2 solve their interpolation system (Newton divided differences in u = n (1 - c), nodes from an expm1 series),
+// then the tail rule (the cubic's first minimum, by the quadratic formula on p'); F_COMB adds the exact junction (the
 // root of F_KV = F_KUB2 nearest the 0.6 level, isolated between the critical points of their difference);
 // the minimax F_COMB interpolates fcomb's 32-node table in 1/n, embedded as a const array. The result is the
 // same parameter block the library shaders read (FcombLobe, shaders/include/fcomb/lobe.glsl), evaluated with

@@ -60,12 +60,14 @@ int main(int argc, char** argv) {
       }
       const std::string shader = brdf::shader_source(m, source);
       const std::string stem = brdf::file_name(m, source);
-      const std::string frag = fmt::format("#version 410\n{}\n{}\nout vec4 fragColor;\nvoid main() {{ fragColor = "
-                                           "vec4({}, 1.0); }}\n",
-                                           uniforms, shader, call);
-      const std::string vert = fmt::format("#version 410\n{}\n{}\nin vec3 position;\nout vec3 lit;\nvoid main() {{ "
-                                           "lit = {}; gl_Position = vec4(position, 1.0); }}\n",
-                                           uniforms, shader, call);
+      const std::string frag = fmt::format(
+          "#version 410\n{}\n{}\nout vec4 fragColor;\nvoid main() {{ fragColor = "
+          "vec4({}, 1.0); }}\n",
+          uniforms, shader, call);
+      const std::string vert = fmt::format(
+          "#version 410\n{}\n{}\nin vec3 position;\nout vec3 lit;\nvoid main() {{ "
+          "lit = {}; gl_Position = vec4(position, 1.0); }}\n",
+          uniforms, shader, call);
       for (const auto& [ext, text] : {std::pair{"frag", frag}, std::pair{"vert", vert}}) {
         const auto path = dir / fmt::format("{}.{}", stem, ext);
         std::ofstream(path) << text;

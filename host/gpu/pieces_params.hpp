@@ -14,8 +14,8 @@ inline constexpr int kMaxPieces = fcomb::kMaxPieces;  // FCOMB_MAX_PIECES
 // the same under std140 (UBO; an array of vec4 has a 16-byte stride there too) and std430 (SSBO), and arrays of
 // it have a 144-byte stride.
 struct alignas(16) PiecesParams {
-  float shape[4];                // n, u_tail, k / u_tail (index scale), k
-  float coeff[kMaxPieces][4];    // piece i: t^0..t^3 in its local t = u k / u_tail - i; 0 for i >= k
+  float shape[4];              // n, u_tail, k / u_tail (index scale), k
+  float coeff[kMaxPieces][4];  // piece i: t^0..t^3 in its local t = u k / u_tail - i; 0 for i >= k
 };
 static_assert(offsetof(PiecesParams, shape) == 0);
 static_assert(offsetof(PiecesParams, coeff) == 16);

@@ -22,11 +22,11 @@ enum class Model { blinn_phong, phong, schlick, spherical_gaussian, f_kv, f_kub,
 
 // How a row is evaluated on the GPU, which decides the parameter block and the CPU reference.
 enum class Evaluator {
-  lobe,                  // a Model with host coefficients (or none) in FcombLobe
-  lobe_fit_in_shader,    // a Model whose coefficients the shader derives from n (FcombLobe.shape.x only)
-  pieces,                // F_PIECES, FcombPieces block, coefficients selected in registers
-  pieces_indexed,        // F_PIECES, coeff[i] loaded from the buffer per evaluation
-  cook_torrance,         // physically based BRDFs of four cosines (not lobes of c)
+  lobe,                // a Model with host coefficients (or none) in FcombLobe
+  lobe_fit_in_shader,  // a Model whose coefficients the shader derives from n (FcombLobe.shape.x only)
+  pieces,              // F_PIECES, FcombPieces block, coefficients selected in registers
+  pieces_indexed,      // F_PIECES, coeff[i] loaded from the buffer per evaluation
+  cook_torrance,       // physically based BRDFs of four cosines (not lobes of c)
   low_abc,
 };
 
@@ -119,16 +119,18 @@ static_assert([] {
   }
   return true;
 }());
-static_assert([] {
-  for (std::size_t i = 0; i < kCatalogue.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (kCatalogue[i].name == kCatalogue[j].name || kCatalogue[i].glsl_id == kCatalogue[j].glsl_id) return false;
-    }
-    const auto& e = kCatalogue[i];
-    if (e.model.has_value() != (e.is_lobe() || e.evaluator == Evaluator::lobe_fit_in_shader)) return false;
-  }
-  return true;
-}(), "catalogue names and GLSL ids are unique, and exactly the lobe rows name a Model");
+static_assert(
+    [] {
+      for (std::size_t i = 0; i < kCatalogue.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+          if (kCatalogue[i].name == kCatalogue[j].name || kCatalogue[i].glsl_id == kCatalogue[j].glsl_id) return false;
+        }
+        const auto& e = kCatalogue[i];
+        if (e.model.has_value() != (e.is_lobe() || e.evaluator == Evaluator::lobe_fit_in_shader)) return false;
+      }
+      return true;
+    }(),
+    "catalogue names and GLSL ids are unique, and exactly the lobe rows name a Model");
 
 // The lobe row of a Model.
 constexpr const CatalogueEntry& catalogue_entry(Model m) {

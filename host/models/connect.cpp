@@ -61,8 +61,8 @@ double connect_angle_paper_precise(double n) {
   } else {
     const double n5 = n4 * n, n6 = n5 * n;
     const double num = -110336e3 + 1875 * n3 + 20744e3 * n2 + 90990592 * n;
-    const double disc = 12808617984e6 + 86744733184e3 * n3 + 1636015759294464 * n2 - 918864330752e4 * n +
-                        3515625 * n6 + 7779e7 * n5 - 473520128e4 * n4;
+    const double disc = 12808617984e6 + 86744733184e3 * n3 + 1636015759294464 * n2 - 918864330752e4 * n + 3515625 * n6 +
+                        7779e7 * n5 - 473520128e4 * n4;
     const double den = 2 * (26112000 * n + 10434000 * n2 + 1472000);
     x = num / den - std::sqrt(disc) / den;  // printed as "·": read as "−"
   }

@@ -89,8 +89,8 @@ double cook_torrance_paper_printed(const BrdfCosines& k, const CookTorranceParam
   require_f0(p.f0);
   if (!lit(k)) return 0.0;
   const double nl = denominator_cosine(k.n_dot_l), nv = denominator_cosine(k.n_dot_v);
-  return d_beckmann(k.n_dot_h, p.alpha2) * f_schlick(k.v_dot_h, p.f0) *
-         g_cook_torrance(k.n_dot_h, nv, nl, k.v_dot_h) / (4.0 * std::numbers::pi * nl);
+  return d_beckmann(k.n_dot_h, p.alpha2) * f_schlick(k.v_dot_h, p.f0) * g_cook_torrance(k.n_dot_h, nv, nl, k.v_dot_h) /
+         (4.0 * std::numbers::pi * nl);
 }
 
 }  // namespace fcomb

@@ -108,9 +108,7 @@ CubicCoefficients CubicCoefficients::through_nodes(double n, const std::array<do
 
 double cubic_paper_form(const CubicCoefficients& k, double c) { return ((k.A * c + k.B) * c + k.C) * c; }
 
-double cubic_u_form(const CubicCoefficients& k, double u) {
-  return k.b[0] + u * (k.b[1] + u * (k.b[2] + u * k.b[3]));
-}
+double cubic_u_form(const CubicCoefficients& k, double u) { return k.b[0] + u * (k.b[1] + u * (k.b[2] + u * k.b[3])); }
 
 double cubic_lobe(const CubicCoefficients& k, double c) {
   c = clamp_cosine(c);

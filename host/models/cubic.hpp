@@ -14,12 +14,13 @@ namespace fcomb {
 //
 // Tail rule (the paper does not say how it limits the cubics): the cubic is used for u < u_tail and is 0
 // from there on, where u_tail is the first critical point of p(u) after the peak (its first local minimum), or
-// its first zero if that comes earlier (only for 2 < n < 3), or n (c = 0) when p has neither in (0, n). Justification: c^n is monotone in c, so past its first minimum the cubic no longer
-// resembles the lobe (it rises again by orders of magnitude: F_KUB exceeds 1000 near c = 0.5 at n = 256); among
-// cut points on the monotone branch the minimum gives the smallest jump to 0, p(u_tail) <= G. Measured over
-// n in [1, 10000]: the jump reaches G where the minimum falls on the L node (n ~ 7 for F_KUB: 1/18; n ~ 11 for
-// F_KUB2: 1/32) and shrinks with n for F_KUB (0.013 at n = 80, 0.005 at 1000); F_KUB2 stays near 0.026. Results are
-// clamped to [0, 1] (F_KUB2 reaches A2 + B2 + C2 ~ 0.84 at c = 1 and may overshoot 1 only at n ~ 1).
+// its first zero if that comes earlier (only for 2 < n < 3), or n (c = 0) when p has neither in (0, n). Justification:
+// c^n is monotone in c, so past its first minimum the cubic no longer resembles the lobe (it rises again by orders of
+// magnitude: F_KUB exceeds 1000 near c = 0.5 at n = 256); among cut points on the monotone branch the minimum gives the
+// smallest jump to 0, p(u_tail) <= G. Measured over n in [1, 10000]: the jump reaches G where the minimum falls on the
+// L node (n ~ 7 for F_KUB: 1/18; n ~ 11 for F_KUB2: 1/32) and shrinks with n for F_KUB (0.013 at n = 80, 0.005 at
+// 1000); F_KUB2 stays near 0.026. Results are clamped to [0, 1] (F_KUB2 reaches A2 + B2 + C2 ~ 0.84 at c = 1 and may
+// overshoot 1 only at n ~ 1).
 struct CubicCoefficients {
   double n = 0.0;
   double A = 0.0, B = 0.0, C = 0.0;  // paper form, in c

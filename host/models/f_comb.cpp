@@ -23,9 +23,7 @@ FcombParameters f_comb_parameters(double n, CoeffSource coeffs, ConnectSource co
       p.u_connect = u ? *u : -n * std::expm1(-kFkub2JunctionExponent / n);
       break;
     }
-    case ConnectSource::paper_precise:
-      p.u_connect = connect_u_from_angle(connect_angle_paper_precise(n), n);
-      break;
+    case ConnectSource::paper_precise: p.u_connect = connect_u_from_angle(connect_angle_paper_precise(n), n); break;
     case ConnectSource::paper_simplified:
       p.u_connect = connect_u_from_angle(connect_angle_paper_simplified(n), n);
       break;

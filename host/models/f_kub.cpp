@@ -25,14 +25,13 @@ CubicCoefficients f_kub_coefficients(double n, CoeffSource source) {
   require_shininess(n, kMinShininess, kMaxShininess, "F_KUB");
   switch (source) {
     case CoeffSource::exact:
-      return CubicCoefficients::through_nodes(
-          n, {0.0, u_at_level(kFkubQ, n), u_at_level(kFkubG, n), n}, {1.0, kFkubQ, kFkubG, 0.0});
-    case CoeffSource::paper_closed_form:
-      return closed_form(n);
-    case CoeffSource::paper_fit:
-      break;
+      return CubicCoefficients::through_nodes(n, {0.0, u_at_level(kFkubQ, n), u_at_level(kFkubG, n), n},
+                                              {1.0, kFkubQ, kFkubG, 0.0});
+    case CoeffSource::paper_closed_form: return closed_form(n);
+    case CoeffSource::paper_fit: break;
   }
-  throw DomainError("F_KUB: the paper gives no power-of-two fit for F_KUB (only for F_KUB2); use exact or paper_closed_form");
+  throw DomainError(
+      "F_KUB: the paper gives no power-of-two fit for F_KUB (only for F_KUB2); use exact or paper_closed_form");
 }
 
 }  // namespace fcomb

@@ -41,7 +41,8 @@ CubicPieces fit_with(int k, double n, double u_tail) {
   for (int i = 0; i < k; ++i) {
     const double a = i * h;
     const auto r = remez([&](double t) { return lobe_at_u(a + t * h, n); }, 3, 0.0, 1.0);
-    for (int j = 0; j < 4; ++j) p.t_coeff[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = r.coefficients[static_cast<std::size_t>(j)];
+    for (int j = 0; j < 4; ++j)
+      p.t_coeff[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = r.coefficients[static_cast<std::size_t>(j)];
   }
   p.max_error = measured_error(p);
   return p;
@@ -56,13 +57,15 @@ double cubic_piece(const CubicPieces& p, int i, double t) {
 
 double max_piece_jump(const CubicPieces& p) {
   double worst = 0.0;
-  for (int i = 0; i + 1 < p.k; ++i) worst = std::max(worst, std::abs(cubic_piece(p, i, 1.0) - cubic_piece(p, i + 1, 0.0)));
+  for (int i = 0; i + 1 < p.k; ++i)
+    worst = std::max(worst, std::abs(cubic_piece(p, i, 1.0) - cubic_piece(p, i + 1, 0.0)));
   return worst;
 }
 
 CubicPieces fit_cubic_pieces(double n, double target) {
   require_shininess(n, kMinShininess, kMaxShininess, "F_PIECES");
-  if (!(target >= 1e-5 && target <= 0.1)) throw DomainError(fmt::format("F_PIECES: target {} outside [1e-5, 0.1]", target));
+  if (!(target >= 1e-5 && target <= 0.1))
+    throw DomainError(fmt::format("F_PIECES: target {} outside [1e-5, 0.1]", target));
   // u where c^n = target / 2, or the end of the lobe (c = 0) for small n.
   const double u_tail = std::min(n, u_at_level(0.5 * target, n));
   CubicPieces best;

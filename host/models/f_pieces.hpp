@@ -12,8 +12,8 @@ inline constexpr int kMaxPieces = 8;
 
 struct CubicPieces {
   double n = 0.0;
-  int k = 0;             // pieces in use, 1..kMaxPieces
-  double u_tail = 0.0;   // 0 from here on
+  int k = 0;            // pieces in use, 1..kMaxPieces
+  double u_tail = 0.0;  // 0 from here on
   // Piece i covers u in [i h, (i + 1) h), h = u_tail / k, as a cubic in its local t = u / h - i in [0, 1):
   // coefficients of t^0..t^3 (O(1): no cancellation in float32).
   std::array<std::array<double, 4>, kMaxPieces> t_coeff{};

@@ -92,14 +92,14 @@ double abc_normalization(double b, double c, AbcArgument argument) {
     integral = integrate_peaked([&](double x) { return (1.0 - x) * std::exp(-c * std::log1p(b * x)); }, 1.0 / b);
   } else {
     // c = 1 - y^2, dc = 2 y dy: integral_0^1 (1 - y^2) (1 + B y)^-C 2 y dy, smooth in y.
-    integral = integrate_peaked([&](double y) { return (1.0 - y * y) * std::exp(-c * std::log1p(b * y)) * 2.0 * y; },
-                                1.0 / b);
+    integral =
+        integrate_peaked([&](double y) { return (1.0 - y * y) * std::exp(-c * std::log1p(b * y)) * 2.0 * y; }, 1.0 / b);
   }
   return 1.0 / (2.0 * std::numbers::pi * integral);
 }
 
 double low_abc(const BrdfCosines& k, const AbcParams& p) {
-  const double s = s_abc(k.n_dot_h, p);  // validates a, b, c
+  const double s = s_abc(k.n_dot_h, p);         // validates a, b, c
   const double f = f_schlick(k.v_dot_h, p.f0);  // validates f0
   if (!(k.n_dot_l > 0.0)) return 0.0;
   const auto denom = [](double c) { return std::clamp(std::isnan(c) ? 0.0 : c, kMinBrdfCosine, 1.0); };

@@ -199,7 +199,7 @@ void single_exchange(std::vector<double>& ref, const std::vector<double>& ref_er
 std::vector<double> chebyshev_reference(int m, RemezPin pin) {
   std::vector<double> t(m);
   for (int i = 0; i < m; ++i) {
-    const double angle = pin == RemezPin::none  ? std::numbers::pi * i / (m - 1)
+    const double angle = pin == RemezPin::none   ? std::numbers::pi * i / (m - 1)
                          : pin == RemezPin::left ? std::numbers::pi * (i + 1) / m
                                                  : std::numbers::pi * i / m;
     t[i] = 0.5 - 0.5 * std::cos(angle);
@@ -224,8 +224,7 @@ double horner(std::span<const double> c, double x) {
   return acc;
 }
 
-RemezResult remez(const std::function<double(double)>& f, int degree, double a, double b,
-                  const RemezOptions& options) {
+RemezResult remez(const std::function<double(double)>& f, int degree, double a, double b, const RemezOptions& options) {
   const bool pinned = options.pin != RemezPin::none;
   if (degree < (pinned ? 1 : 0) || degree > 12) throw std::invalid_argument("remez: degree out of range");
   if (!std::isfinite(a) || !std::isfinite(b) || !(a < b)) throw std::invalid_argument("remez: need a < b, finite");
@@ -237,8 +236,8 @@ RemezResult remez(const std::function<double(double)>& f, int degree, double a, 
   const int m = nfree + 1;  // reference points: free coefficients + the levelled error h
   const int samples = std::max(options.samples_per_point, 4) * m + 1;
 
-  std::vector<double> ref = valid_reference(options.reference, m, options.pin) ? options.reference
-                                                                                 : chebyshev_reference(m, options.pin);
+  std::vector<double> ref =
+      valid_reference(options.reference, m, options.pin) ? options.reference : chebyshev_reference(m, options.pin);
   for (double& t : ref) t = a + t * (b - a);
 
   RemezResult best;
@@ -263,9 +262,8 @@ RemezResult remez(const std::function<double(double)>& f, int degree, double a, 
     auto err = [&](double x) { return f(x) - basis.eval(c, x); };
     std::vector<Extremum> ex = locate_extrema(err, a, b, samples, options.pin);
     if (ex.empty()) break;
-    const auto worst = *std::max_element(ex.begin(), ex.end(), [](const Extremum& p, const Extremum& q) {
-      return std::abs(p.e) < std::abs(q.e);
-    });
+    const auto worst = *std::max_element(
+        ex.begin(), ex.end(), [](const Extremum& p, const Extremum& q) { return std::abs(p.e) < std::abs(q.e); });
     const double max_err = std::abs(worst.e);
     if (!std::isfinite(max_err)) break;
     if (max_err < best.max_error) {

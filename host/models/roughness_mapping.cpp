@@ -72,7 +72,7 @@ CookTorranceParams cook_torrance_from_shininess(double n, double f0) {
 AbcParams low_abc_from_shininess(double n, double c, double f0, AbcArgument argument) {
   require_shininess(n, kMinShininess, kMaxShininess, "ABC roughness from shininess");
   if (!(c > 0.0) || !std::isfinite(c)) throw DomainError(fmt::format("ABC exponent C must be > 0, not {}", c));
-  const double x_half = u_at_level(0.5, n) / n;  // 1 - 2^(-1/n), via expm1
+  const double x_half = u_at_level(0.5, n) / n;       // 1 - 2^(-1/n), via expm1
   const double lift = std::expm1(std::log(2.0) / c);  // 2^(1/C) - 1
   AbcParams p;
   p.c = c;

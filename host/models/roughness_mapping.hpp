@@ -38,10 +38,10 @@ AbcParams low_abc_from_shininess(double n, double c = kDefaultAbcC, double f0 = 
 // How a distribution's shape D(c)/D(1) compares with c^n over c in [0, 1] (dense grid, uniform in c plus points
 // crowded into the lobe):
 struct LobeMatch {
-  double max_abs = 0.0;          // max |D(c)/D(1) - c^n|
-  double rel_at_half = 0.0;      // (D/D(1) - c^n) / c^n where c^n = 1/2 (the half-width point)
-  double rel_at_tenth = 0.0;     // same where c^n = 1/10
-  double half_width_ratio = 0.0; // (1 - c) where D/D(1) = 1/2, over (1 - c) where c^n = 1/2
+  double max_abs = 0.0;           // max |D(c)/D(1) - c^n|
+  double rel_at_half = 0.0;       // (D/D(1) - c^n) / c^n where c^n = 1/2 (the half-width point)
+  double rel_at_tenth = 0.0;      // same where c^n = 1/10
+  double half_width_ratio = 0.0;  // (1 - c) where D/D(1) = 1/2, over (1 - c) where c^n = 1/2
 };
 LobeMatch beckmann_lobe_match(double n);
 LobeMatch abc_lobe_match(double n, double c = kDefaultAbcC, AbcArgument argument = AbcArgument::squared);

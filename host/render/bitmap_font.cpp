@@ -6,8 +6,8 @@ namespace fcomb::render {
 namespace {
 
 struct Glyph {
-    char c;
-    std::array<uint8_t, kGlyphHeight> rows;
+  char c;
+  std::array<uint8_t, kGlyphHeight> rows;
 };
 
 // Drawn for this project; classic 5x7 shapes, lower case with a 5-row x-height.
@@ -69,42 +69,42 @@ constexpr std::array<uint8_t, kGlyphHeight> kUnknown{0b01110, 0b10001, 0b00001, 
 }  // namespace
 
 std::array<uint8_t, kGlyphHeight> glyph(char c) {
-    const char lower = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    for (const Glyph& g : kGlyphs) {
-        if (g.c == lower) return g.rows;
-    }
-    return kUnknown;
+  const char lower = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const Glyph& g : kGlyphs) {
+    if (g.c == lower) return g.rows;
+  }
+  return kUnknown;
 }
 
 int text_width(std::string_view text, int scale) {
-    return text.empty() ? 0 : (static_cast<int>(text.size()) * kGlyphAdvance - 1) * scale;
+  return text.empty() ? 0 : (static_cast<int>(text.size()) * kGlyphAdvance - 1) * scale;
 }
 
 void fill_rect(Rgb8Image& image, int x, int y, int w, int h, std::array<uint8_t, 3> color) {
-    const int x0 = std::max(x, 0), y0 = std::max(y, 0);
-    const int x1 = std::min(x + w, static_cast<int>(image.width)), y1 = std::min(y + h, static_cast<int>(image.height));
-    for (int py = y0; py < y1; ++py) {
-        for (int px = x0; px < x1; ++px) {
-            uint8_t* p = image.at(static_cast<uint32_t>(px), static_cast<uint32_t>(py));
-            p[0] = color[0];
-            p[1] = color[1];
-            p[2] = color[2];
-        }
+  const int x0 = std::max(x, 0), y0 = std::max(y, 0);
+  const int x1 = std::min(x + w, static_cast<int>(image.width)), y1 = std::min(y + h, static_cast<int>(image.height));
+  for (int py = y0; py < y1; ++py) {
+    for (int px = x0; px < x1; ++px) {
+      uint8_t* p = image.at(static_cast<uint32_t>(px), static_cast<uint32_t>(py));
+      p[0] = color[0];
+      p[1] = color[1];
+      p[2] = color[2];
     }
+  }
 }
 
 void draw_text(Rgb8Image& image, int x, int y, std::string_view text, int scale, std::array<uint8_t, 3> color) {
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const auto rows = glyph(text[i]);
-        const int gx = x + static_cast<int>(i) * kGlyphAdvance * scale;
-        for (int r = 0; r < kGlyphHeight; ++r) {
-            for (int col = 0; col < kGlyphWidth; ++col) {
-                if (rows[static_cast<std::size_t>(r)] & (1u << (kGlyphWidth - 1 - col))) {
-                    fill_rect(image, gx + col * scale, y + r * scale, scale, scale, color);
-                }
-            }
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto rows = glyph(text[i]);
+    const int gx = x + static_cast<int>(i) * kGlyphAdvance * scale;
+    for (int r = 0; r < kGlyphHeight; ++r) {
+      for (int col = 0; col < kGlyphWidth; ++col) {
+        if (rows[static_cast<std::size_t>(r)] & (1u << (kGlyphWidth - 1 - col))) {
+          fill_rect(image, gx + col * scale, y + r * scale, scale, scale, color);
         }
+      }
     }
+  }
 }
 
 }  // namespace fcomb::render

@@ -11,22 +11,22 @@
 namespace fcomb::render {
 
 struct CameraOverrides {
-    std::optional<glm::dvec3> eye;     // --camera-eye
-    std::optional<glm::dvec3> target;  // --camera-target (default with --camera-eye: the bounds centre)
-    std::optional<double> yfov_degrees;  // --fov, vertical
+  std::optional<glm::dvec3> eye;       // --camera-eye
+  std::optional<glm::dvec3> target;    // --camera-target (default with --camera-eye: the bounds centre)
+  std::optional<double> yfov_degrees;  // --fov, vertical
 };
 
 struct View {
-    std::string origin;  // "file camera 'name'", "command line", "auto-framed"
-    glm::dvec3 eye{0.0};
-    glm::dvec3 forward{0.0, 0.0, -1.0};
-    glm::dvec3 up{0.0, 1.0, 0.0};
-    double yfov = 0.0;  // radians
-    double znear = 0.0;
-    double zfar = 0.0;
-    glm::dmat4 view{1.0};
-    glm::dmat4 projection{1.0};  // Vulkan clip space: y down, depth 0 (near) .. 1 (far)
-    glm::dmat4 view_projection() const { return projection * view; }
+  std::string origin;  // "file camera 'name'", "command line", "auto-framed"
+  glm::dvec3 eye{0.0};
+  glm::dvec3 forward{0.0, 0.0, -1.0};
+  glm::dvec3 up{0.0, 1.0, 0.0};
+  double yfov = 0.0;  // radians
+  double znear = 0.0;
+  double zfar = 0.0;
+  glm::dmat4 view{1.0};
+  glm::dmat4 projection{1.0};  // Vulkan clip space: y down, depth 0 (near) .. 1 (far)
+  glm::dmat4 view_projection() const { return projection * view; }
 };
 
 inline constexpr double kDefaultYfovDegrees = 45.0;

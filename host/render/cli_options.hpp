@@ -13,28 +13,28 @@
 namespace fcomb::render {
 
 struct CommonCliOptions {
-    std::string scene;
-    std::string device;
-    std::string json_path;
-    std::string source = "exact";
-    std::string light_dir;
-    std::string camera_eye;
-    std::string camera_target;
-    uint32_t width = 1024;
-    uint32_t height = 768;
-    uint32_t samples = 0;
-    double shininess = 0.0;
-    double light_intensity = 0.0;
-    double fov = 0.0;
-    double ambient = kDefaultAmbient;
-    bool normalize = false;
-    bool validation = false;
-    bool verbose = false;
-    // Presence of the optional ones.
-    CLI::Option* samples_opt = nullptr;
-    CLI::Option* shininess_opt = nullptr;
-    CLI::Option* light_intensity_opt = nullptr;
-    CLI::Option* fov_opt = nullptr;
+  std::string scene;
+  std::string device;
+  std::string json_path;
+  std::string source = "exact";
+  std::string light_dir;
+  std::string camera_eye;
+  std::string camera_target;
+  uint32_t width = 1024;
+  uint32_t height = 768;
+  uint32_t samples = 0;
+  double shininess = 0.0;
+  double light_intensity = 0.0;
+  double fov = 0.0;
+  double ambient = kDefaultAmbient;
+  bool normalize = false;
+  bool validation = false;
+  bool verbose = false;
+  // Presence of the optional ones.
+  CLI::Option* samples_opt = nullptr;
+  CLI::Option* shininess_opt = nullptr;
+  CLI::Option* light_intensity_opt = nullptr;
+  CLI::Option* fov_opt = nullptr;
 };
 
 void add_common_options(CLI::App& sub, CommonCliOptions& o);

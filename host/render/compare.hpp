@@ -25,47 +25,47 @@ namespace fcomb::render {
 inline constexpr const char* kCompareReference = "blinn_phong";
 
 struct CompareOptions {
-    std::vector<ShadingModel> models;      // duplicates dropped; the reference is put first
-    ShadingOptions shading;                // every field but the model: source, shininess, normalize
-    FrameOptions frame;
-    uint32_t width = 0, height = 0;
-    std::optional<double> heatmap_scale;   // the top of the heatmap ramp; default the largest max abs difference
-    std::string scene_path;                // as given, for the JSON
+  std::vector<ShadingModel> models;  // duplicates dropped; the reference is put first
+  ShadingOptions shading;            // every field but the model: source, shininess, normalize
+  FrameOptions frame;
+  uint32_t width = 0, height = 0;
+  std::optional<double> heatmap_scale;  // the top of the heatmap ramp; default the largest max abs difference
+  std::string scene_path;               // as given, for the JSON
 };
 
 struct CompareRun {
-    ShadingModel model;
-    ShadingPlan plan;
-    FloatImage image;                      // linear
-    RenderTimings timings;
-    ImageMetrics metrics;                  // against the reference
-    std::string image_file;                // "<scene>_<model>.png"
-    std::optional<Rgb8Image> heatmap;      // none for the reference
-    std::string heatmap_file;              // "<scene>_<model>_diff.png"; empty for the reference
+  ShadingModel model;
+  ShadingPlan plan;
+  FloatImage image;  // linear
+  RenderTimings timings;
+  ImageMetrics metrics;              // against the reference
+  std::string image_file;            // "<scene>_<model>.png"
+  std::optional<Rgb8Image> heatmap;  // none for the reference
+  std::string heatmap_file;          // "<scene>_<model>_diff.png"; empty for the reference
 };
 
 // One plan per model, reference first. Throws InputError / fcomb::DomainError as plan_shading does.
 std::vector<CompareRun> plan_comparison(const Scene& scene, const CompareOptions& options);
 
 struct NonFiniteRender {
-    std::string model;
-    std::size_t values = 0;
+  std::string model;
+  std::size_t values = 0;
 };
 
 struct CompareReport {
-    std::vector<CompareRun> runs;          // reference first
-    // Set when a model rendered NaN or infinity: the comparison stopped there; nothing else below is filled.
-    std::optional<NonFiniteRender> non_finite;
-    double heatmap_scale = 0.0;
-    Rgb8Image contact_sheet;
-    std::string contact_sheet_file;        // "<scene>_contact_sheet.png"
-    std::vector<std::string> pipelines;    // the pipelines built, ascending GLSL id
-    nlohmann::json scene, device, frame;   // render_report's descriptions
+  std::vector<CompareRun> runs;  // reference first
+  // Set when a model rendered NaN or infinity: the comparison stopped there; nothing else below is filled.
+  std::optional<NonFiniteRender> non_finite;
+  double heatmap_scale = 0.0;
+  Rgb8Image contact_sheet;
+  std::string contact_sheet_file;       // "<scene>_contact_sheet.png"
+  std::vector<std::string> pipelines;   // the pipelines built, ascending GLSL id
+  nlohmann::json scene, device, frame;  // render_report's descriptions
 };
 
 struct CompareProgress {
-    std::function<void()> rendering;                                 // set up; the renders start
-    std::function<void(std::size_t index, const CompareRun&)> rendered;  // run `index` is rendered
+  std::function<void()> rendering;                                     // set up; the renders start
+  std::function<void(std::size_t index, const CompareRun&)> rendered;  // run `index` is rendered
 };
 
 // "n=80" or "n=5,36,80,256": the distinct exponents this plan was solved for.

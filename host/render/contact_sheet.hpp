@@ -13,10 +13,10 @@
 namespace fcomb::render {
 
 struct SheetColumn {
-    std::string label;            // "f_comb n=80"
-    FloatImage render;            // linear
-    std::optional<Rgb8Image> heatmap;  // none for the reference column
-    std::string heatmap_label;    // "vs blinn_phong: max 0.042"
+  std::string label;                 // "f_comb n=80"
+  FloatImage render;                 // linear
+  std::optional<Rgb8Image> heatmap;  // none for the reference column
+  std::string heatmap_label;         // "vs blinn_phong: max 0.042"
 };
 
 Rgb8Image contact_sheet(const std::vector<SheetColumn>& columns, const std::string& title);

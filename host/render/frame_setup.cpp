@@ -9,15 +9,15 @@
 namespace fcomb::render {
 
 PreparedFrame prepare_frame(const Scene& scene, const FrameOptions& o) {
-    if (!(std::isfinite(o.ambient) && o.ambient >= 0.0)) {
-        throw InputError(fmt::format("--ambient must be finite and >= 0, not {}", o.ambient));
-    }
-    PreparedFrame f;
-    f.settings.view = make_view(scene, o.camera, o.width, o.height);
-    f.lights = make_lights(scene, f.settings.view, o.light);
-    f.settings.lights = f.lights.gpu;
-    f.settings.ambient = glm::vec3(static_cast<float>(o.ambient));
-    return f;
+  if (!(std::isfinite(o.ambient) && o.ambient >= 0.0)) {
+    throw InputError(fmt::format("--ambient must be finite and >= 0, not {}", o.ambient));
+  }
+  PreparedFrame f;
+  f.settings.view = make_view(scene, o.camera, o.width, o.height);
+  f.lights = make_lights(scene, f.settings.view, o.light);
+  f.settings.lights = f.lights.gpu;
+  f.settings.ambient = glm::vec3(static_cast<float>(o.ambient));
+  return f;
 }
 
 }  // namespace fcomb::render

@@ -15,16 +15,16 @@ namespace fcomb::render {
 inline constexpr double kDefaultAmbient = 0.03;
 
 struct FrameOptions {
-    uint32_t width = 1024;
-    uint32_t height = 768;
-    CameraOverrides camera;
-    LightOverrides light;
-    double ambient = kDefaultAmbient;
+  uint32_t width = 1024;
+  uint32_t height = 768;
+  CameraOverrides camera;
+  LightOverrides light;
+  double ambient = kDefaultAmbient;
 };
 
 struct PreparedFrame {
-    FrameSettings settings;
-    FrameLights lights;  // what was used, for reports
+  FrameSettings settings;
+  FrameLights lights;  // what was used, for reports
 };
 
 // Throws InputError for bad camera, light or ambient values.

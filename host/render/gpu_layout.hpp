@@ -17,21 +17,21 @@ inline constexpr uint32_t kLightPoint = 1;
 inline constexpr uint32_t kLightSpot = 2;
 
 struct alignas(16) Light {
-    float position[4];   // xyz world position (point, spot); w = kLight* type as float
-    float direction[4];  // xyz unit: towards the light (directional), the cone axis the light travels (spot)
-    float radiance[4];   // rgb = colour * intensity; w = range (0: unlimited)
-    float cone[4];       // spot: x = cos(outer), y = 1 / max(cos(inner) - cos(outer), 1e-4); else unused
+  float position[4];   // xyz world position (point, spot); w = kLight* type as float
+  float direction[4];  // xyz unit: towards the light (directional), the cone axis the light travels (spot)
+  float radiance[4];   // rgb = colour * intensity; w = range (0: unlimited)
+  float cone[4];       // spot: x = cos(outer), y = 1 / max(cos(inner) - cos(outer), 1e-4); else unused
 };
 static_assert(sizeof(Light) == 64);
 static_assert(offsetof(Light, direction) == 16 && offsetof(Light, radiance) == 32 && offsetof(Light, cone) == 48);
 
 // binding 0, uniform, std140.
 struct alignas(16) FrameUniforms {
-    float view_proj[16];  // column-major clip-from-world, Vulkan clip space (y down, depth 0..1)
-    float eye[4];         // xyz world camera position
-    float ambient[4];     // rgb: constant ambient radiance, multiplied by the base colour
-    uint32_t counts[4];   // x = number of lights
-    Light lights[kMaxLights];
+  float view_proj[16];  // column-major clip-from-world, Vulkan clip space (y down, depth 0..1)
+  float eye[4];         // xyz world camera position
+  float ambient[4];     // rgb: constant ambient radiance, multiplied by the base colour
+  uint32_t counts[4];   // x = number of lights
+  Light lights[kMaxLights];
 };
 static_assert(offsetof(FrameUniforms, view_proj) == 0);
 static_assert(offsetof(FrameUniforms, eye) == 64);
@@ -43,9 +43,9 @@ static_assert(sizeof(FrameUniforms) == 112 + 64 * kMaxLights);
 // binding 1, storage, std430: one per scene material, holding the lobe (or the BRDF parameters) of its (model, n)
 // coefficient set.
 struct alignas(16) Material {
-    float base_color[4];    // rgb linear base colour; a = specular scale (1, or (n+2)/2 with --normalize)
-    gpu::LobeParams lobe;   // FcombLobe
-    float brdf[4];          // cook_torrance: alpha^2, F0, 0, 0; low_abc: A, B, C, F0; 0 for the lobe models
+  float base_color[4];   // rgb linear base colour; a = specular scale (1, or (n+2)/2 with --normalize)
+  gpu::LobeParams lobe;  // FcombLobe
+  float brdf[4];         // cook_torrance: alpha^2, F0, 0, 0; low_abc: A, B, C, F0; 0 for the lobe models
 };
 static_assert(offsetof(Material, base_color) == 0);
 static_assert(offsetof(Material, lobe) == 16);
@@ -54,18 +54,18 @@ static_assert(sizeof(Material) == 80);
 
 // binding 2, storage, std430: one per draw instance.
 struct alignas(16) Draw {
-    float world[16];   // column-major world-from-local
-    float normal[16];  // inverse-transpose of world's upper 3x3 in columns 0..2 (mat4 for alignment), normalised later
+  float world[16];   // column-major world-from-local
+  float normal[16];  // inverse-transpose of world's upper 3x3 in columns 0..2 (mat4 for alignment), normalised later
 };
 static_assert(offsetof(Draw, normal) == 64);
 static_assert(sizeof(Draw) == 128);
 
 // Push constants (vertex + fragment).
 struct PushConstants {
-    uint32_t draw = 0;      // index into Draws
-    uint32_t material = 0;  // index into Materials
-    float facing = 1.0f;    // -1 for mirroring transforms (negative determinant): front faces flip
-    uint32_t pad = 0;
+  uint32_t draw = 0;      // index into Draws
+  uint32_t material = 0;  // index into Materials
+  float facing = 1.0f;    // -1 for mirroring transforms (negative determinant): front faces flip
+  uint32_t pad = 0;
 };
 static_assert(sizeof(PushConstants) == 16);
 static_assert(offsetof(PushConstants, material) == 4 && offsetof(PushConstants, facing) == 8);

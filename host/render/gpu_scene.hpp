@@ -12,36 +12,36 @@
 namespace fcomb::render {
 
 struct Vertex {
-    float position[3];
-    float normal[3];
+  float position[3];
+  float normal[3];
 };
 static_assert(sizeof(Vertex) == 24);
 
 struct PrimitiveRange {
-    uint32_t first_index = 0;
-    uint32_t index_count = 0;
-    int32_t vertex_offset = 0;  // vkCmdDrawIndexed's base vertex: indices stay primitive-local
+  uint32_t first_index = 0;
+  uint32_t index_count = 0;
+  int32_t vertex_offset = 0;  // vkCmdDrawIndexed's base vertex: indices stay primitive-local
 };
 
 class GpuScene {
-public:
-    // Throws InputError when the geometry exceeds 32-bit draw parameters (2^31 vertices, 2^32 indices).
-    GpuScene(const vk::Device& device, const Scene& scene);
+ public:
+  // Throws InputError when the geometry exceeds 32-bit draw parameters (2^31 vertices, 2^32 indices).
+  GpuScene(const vk::Device& device, const Scene& scene);
 
-    const vk::Buffer& vertices() const { return vertices_; }
-    const vk::Buffer& indices() const { return indices_; }
-    const vk::Buffer& draws() const { return draws_; }
-    const std::vector<PrimitiveRange>& ranges() const { return ranges_; }
-    const std::vector<float>& facing() const { return facing_; }  // per instance: +1, or -1 when mirrored
-    std::size_t triangle_count() const { return triangles_; }
+  const vk::Buffer& vertices() const { return vertices_; }
+  const vk::Buffer& indices() const { return indices_; }
+  const vk::Buffer& draws() const { return draws_; }
+  const std::vector<PrimitiveRange>& ranges() const { return ranges_; }
+  const std::vector<float>& facing() const { return facing_; }  // per instance: +1, or -1 when mirrored
+  std::size_t triangle_count() const { return triangles_; }
 
-private:
-    std::vector<PrimitiveRange> ranges_;
-    std::vector<float> facing_;
-    std::size_t triangles_ = 0;
-    vk::Buffer vertices_;
-    vk::Buffer indices_;
-    vk::Buffer draws_;
+ private:
+  std::vector<PrimitiveRange> ranges_;
+  std::vector<float> facing_;
+  std::size_t triangles_ = 0;
+  vk::Buffer vertices_;
+  vk::Buffer indices_;
+  vk::Buffer draws_;
 };
 
 // The Draws entry of one instance: world matrix and the inverse-transpose of its 3x3 (computed in double).

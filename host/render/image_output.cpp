@@ -11,67 +11,69 @@ namespace fcomb::render {
 namespace {
 
 OIIO::ImageSpec png_spec(const Rgb8Image& image) {
-    OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    return spec;
+  OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  return spec;
 }
 
 // Encodes `pixels` (type, channels) into `file` by format name, not file name: a staged temporary's extension
 // would not tell OpenImageIO the format. A failed write removes what it began.
 void encode(const std::filesystem::path& file, const char* format, const OIIO::ImageSpec& spec, const void* pixels) {
-    auto out = OIIO::ImageOutput::create(format);
-    if (!out) throw ImageWriteError(fmt::format("OpenImageIO has no {} writer: {}", format, OIIO::geterror()));
-    const bool ok = out->open(file.string(), spec) && out->write_image(spec.format, pixels) && out->close();
-    if (!ok) {
-        const std::string why = out->geterror();
-        out.reset();
-        std::error_code ec;
-        std::filesystem::remove(file, ec);
-        throw ImageWriteError(fmt::format("cannot write {}: {}", file.string(), why.empty() ? "write failed" : why));
-    }
+  auto out = OIIO::ImageOutput::create(format);
+  if (!out) throw ImageWriteError(fmt::format("OpenImageIO has no {} writer: {}", format, OIIO::geterror()));
+  const bool ok = out->open(file.string(), spec) && out->write_image(spec.format, pixels) && out->close();
+  if (!ok) {
+    const std::string why = out->geterror();
+    out.reset();
+    std::error_code ec;
+    std::filesystem::remove(file, ec);
+    throw ImageWriteError(fmt::format("cannot write {}: {}", file.string(), why.empty() ? "write failed" : why));
+  }
 }
 
 }  // namespace
 
 ImageFormat image_format_for(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext == ".png") return ImageFormat::png;
-    if (ext == ".exr") return ImageFormat::exr;
-    throw ImageWriteError(fmt::format("output {} must end in .png or .exr", path.string()));
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".png") return ImageFormat::png;
+  if (ext == ".exr") return ImageFormat::exr;
+  throw ImageWriteError(fmt::format("output {} must end in .png or .exr", path.string()));
 }
 
 Rgb8Image to_srgb8(const FloatImage& image) {
-    Rgb8Image out{image.width, image.height, std::vector<uint8_t>(std::size_t{image.width} * image.height * 3)};
-    for (std::size_t i = 0, n = std::size_t{image.width} * image.height; i < n; ++i) {
-        for (std::size_t c = 0; c < 3; ++c) out.rgb[i * 3 + c] = srgb_encode_8bit(image.rgba[i * 4 + c]);
-    }
-    return out;
+  Rgb8Image out{image.width, image.height, std::vector<uint8_t>(std::size_t{image.width} * image.height * 3)};
+  for (std::size_t i = 0, n = std::size_t{image.width} * image.height; i < n; ++i) {
+    for (std::size_t c = 0; c < 3; ++c) out.rgb[i * 3 + c] = srgb_encode_8bit(image.rgba[i * 4 + c]);
+  }
+  return out;
 }
 
 void write_png_to(const std::filesystem::path& file, const Rgb8Image& image) {
-    encode(file, "png", png_spec(image), image.rgb.data());
+  encode(file, "png", png_spec(image), image.rgb.data());
 }
 
 void write_image_to(const std::filesystem::path& file, ImageFormat format, const FloatImage& image) {
-    if (const std::size_t bad = image.non_finite_count(); bad > 0) {
-        throw std::runtime_error(fmt::format("refusing to write {}: {} non-finite values in the render", file.string(), bad));
-    }
-    if (format == ImageFormat::png) {
-        write_png_to(file, to_srgb8(image));
-        return;
-    }
-    std::vector<float> rgb(std::size_t{image.width} * image.height * 3);
-    for (std::size_t i = 0; i < rgb.size() / 3; ++i) {
-        for (std::size_t c = 0; c < 3; ++c) rgb[i * 3 + c] = image.rgba[i * 4 + c];
-    }
-    OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3, OIIO::TypeDesc::FLOAT);
-    spec.attribute("oiio:ColorSpace", "Linear");
-    spec.attribute("compression", "zip");
-    // OpenImageIO stamps EXR files with the current time unless DateTime is set; empty suppresses it, so the same
-    // render gives the same bytes (tested).
-    spec.attribute("DateTime", "");
-    encode(file, "openexr", spec, rgb.data());
+  if (const std::size_t bad = image.non_finite_count(); bad > 0) {
+    throw std::runtime_error(
+        fmt::format("refusing to write {}: {} non-finite values in the render", file.string(), bad));
+  }
+  if (format == ImageFormat::png) {
+    write_png_to(file, to_srgb8(image));
+    return;
+  }
+  std::vector<float> rgb(std::size_t{image.width} * image.height * 3);
+  for (std::size_t i = 0; i < rgb.size() / 3; ++i) {
+    for (std::size_t c = 0; c < 3; ++c) rgb[i * 3 + c] = image.rgba[i * 4 + c];
+  }
+  OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3, OIIO::TypeDesc::FLOAT);
+  spec.attribute("oiio:ColorSpace", "Linear");
+  spec.attribute("compression", "zip");
+  // OpenImageIO stamps EXR files with the current time unless DateTime is set; empty suppresses it, so the same
+  // render gives the same bytes (tested).
+  spec.attribute("DateTime", "");
+  encode(file, "openexr", spec, rgb.data());
 }
 
 }  // namespace fcomb::render

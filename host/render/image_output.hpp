@@ -13,8 +13,8 @@ namespace fcomb::render {
 
 // A file that cannot be written (unknown extension, unwritable folder, full disk): bad input for the CLI, exit 2.
 class ImageWriteError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 enum class ImageFormat { png, exr };
@@ -30,11 +30,11 @@ void write_image_to(const std::filesystem::path& file, ImageFormat format, const
 
 // 8-bit sRGB RGB bytes (rows top first), the PNG's pixel data; also what the contact sheet draws on.
 struct Rgb8Image {
-    uint32_t width = 0;
-    uint32_t height = 0;
-    std::vector<uint8_t> rgb;
-    uint8_t* at(uint32_t x, uint32_t y) { return &rgb[(std::size_t{y} * width + x) * 3]; }
-    const uint8_t* at(uint32_t x, uint32_t y) const { return &rgb[(std::size_t{y} * width + x) * 3]; }
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<uint8_t> rgb;
+  uint8_t* at(uint32_t x, uint32_t y) { return &rgb[(std::size_t{y} * width + x) * 3]; }
+  const uint8_t* at(uint32_t x, uint32_t y) const { return &rgb[(std::size_t{y} * width + x) * 3]; }
 };
 Rgb8Image to_srgb8(const FloatImage& image);
 void write_png_to(const std::filesystem::path& file, const Rgb8Image& image);  // straight to file, as write_image_to

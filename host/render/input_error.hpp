@@ -7,8 +7,8 @@
 namespace fcomb::render {
 
 class InputError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace fcomb::render

@@ -15,17 +15,17 @@
 namespace fcomb::render {
 
 struct LightOverrides {
-    std::optional<glm::dvec3> direction;  // --light-dir: world direction TOWARDS the light (where it shines from)
-    std::optional<double> intensity;      // --light-intensity
+  std::optional<glm::dvec3> direction;  // --light-dir: world direction TOWARDS the light (where it shines from)
+  std::optional<double> intensity;      // --light-intensity
 };
 
 // pi: a white Lambert surface facing the light has radiance 1 (shade.frag divides both terms by pi).
 inline constexpr double kDefaultLightIntensity = 3.14159265358979323846;
 
 struct FrameLights {
-    std::string origin;  // "file", "command line", "default key light"
-    std::vector<Light> lights;  // world space, what was used (for --json)
-    std::vector<gpu_layout::Light> gpu;
+  std::string origin;         // "file", "command line", "default key light"
+  std::vector<Light> lights;  // world space, what was used (for --json)
+  std::vector<gpu_layout::Light> gpu;
 };
 
 // --light-dir replaces the file's lights with one white directional light of --light-intensity (default pi).

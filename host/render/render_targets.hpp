@@ -23,8 +23,8 @@ inline constexpr uint32_t kMaxImageSize = 16384;
 void check_image_size(const vk::Device& device, uint32_t width, uint32_t height);
 
 struct TargetFormats {
-    VkFormat color = VK_FORMAT_UNDEFINED;
-    VkFormat depth = VK_FORMAT_UNDEFINED;
+  VkFormat color = VK_FORMAT_UNDEFINED;
+  VkFormat depth = VK_FORMAT_UNDEFINED;
 };
 
 // Bytes the targets of this size need (colour and depth per sample, resolve, readback buffer) - an estimate that
@@ -44,29 +44,29 @@ VkSampleCountFlagBits choose_samples(const vk::Device& device, const TargetForma
                                      std::optional<uint32_t> requested);
 
 class RenderTargets {
-public:
-    RenderTargets(const vk::Device& device, uint32_t width, uint32_t height, VkSampleCountFlagBits samples);
+ public:
+  RenderTargets(const vk::Device& device, uint32_t width, uint32_t height, VkSampleCountFlagBits samples);
 
-    const vk::RenderPass& pass() const { return pass_; }
-    const vk::Framebuffer& framebuffer() const { return framebuffer_; }
-    VkExtent2D extent() const { return color_.extent(); }
-    VkSampleCountFlagBits samples() const { return samples_; }
-    const TargetFormats& formats() const { return formats_; }
-    const vk::Image& result() const { return resolve_ ? *resolve_ : color_; }
-    // Records the copy of the result (in TRANSFER_SRC_OPTIMAL after the pass) into the readback buffer.
-    void record_readback(VkCommandBuffer cb) const;
-    // After the submission completed: the pixels as RGBA float (converting from half floats if needed).
-    FloatImage read_result() const;
+  const vk::RenderPass& pass() const { return pass_; }
+  const vk::Framebuffer& framebuffer() const { return framebuffer_; }
+  VkExtent2D extent() const { return color_.extent(); }
+  VkSampleCountFlagBits samples() const { return samples_; }
+  const TargetFormats& formats() const { return formats_; }
+  const vk::Image& result() const { return resolve_ ? *resolve_ : color_; }
+  // Records the copy of the result (in TRANSFER_SRC_OPTIMAL after the pass) into the readback buffer.
+  void record_readback(VkCommandBuffer cb) const;
+  // After the submission completed: the pixels as RGBA float (converting from half floats if needed).
+  FloatImage read_result() const;
 
-private:
-    TargetFormats formats_;
-    VkSampleCountFlagBits samples_;
-    vk::RenderPass pass_;
-    vk::Image color_;
-    vk::Image depth_;
-    std::optional<vk::Image> resolve_;
-    vk::Framebuffer framebuffer_;
-    vk::Buffer readback_;
+ private:
+  TargetFormats formats_;
+  VkSampleCountFlagBits samples_;
+  vk::RenderPass pass_;
+  vk::Image color_;
+  vk::Image depth_;
+  std::optional<vk::Image> resolve_;
+  vk::Framebuffer framebuffer_;
+  vk::Buffer readback_;
 };
 
 }  // namespace fcomb::render

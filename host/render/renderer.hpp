@@ -24,54 +24,54 @@
 namespace fcomb::render {
 
 struct FrameSettings {
-    View view;
-    std::vector<gpu_layout::Light> lights;
-    glm::vec3 ambient{0.0f};
-    // Linear background; alpha 0 so the resolved alpha is the coverage.
-    std::array<float, 4> background{0.02f, 0.02f, 0.02f, 0.0f};
+  View view;
+  std::vector<gpu_layout::Light> lights;
+  glm::vec3 ambient{0.0f};
+  // Linear background; alpha 0 so the resolved alpha is the coverage.
+  std::array<float, 4> background{0.02f, 0.02f, 0.02f, 0.0f};
 };
 
 struct RenderTimings {
-    double pipelines_ms = 0.0;  // pipelines built for this render (0 when all were cached)
-    double gpu_ms = -1.0;       // render pass on the GPU by timestamp queries; -1 when the queue has none
-    double submit_ms = 0.0;     // record + submit + wait + readback, wall clock
+  double pipelines_ms = 0.0;  // pipelines built for this render (0 when all were cached)
+  double gpu_ms = -1.0;       // render pass on the GPU by timestamp queries; -1 when the queue has none
+  double submit_ms = 0.0;     // record + submit + wait + readback, wall clock
 };
 
 struct RenderOutput {
-    FloatImage image;
-    RenderTimings timings;
+  FloatImage image;
+  RenderTimings timings;
 };
 
 class Renderer {
-public:
-    // `device` and `scene` must outlive the renderer (it keeps references; geometry is uploaded here).
-    Renderer(const vk::Device& device, const Scene& scene, uint32_t width, uint32_t height,
-             VkSampleCountFlagBits samples);
-    ~Renderer();
+ public:
+  // `device` and `scene` must outlive the renderer (it keeps references; geometry is uploaded here).
+  Renderer(const vk::Device& device, const Scene& scene, uint32_t width, uint32_t height,
+           VkSampleCountFlagBits samples);
+  ~Renderer();
 
-    // Renders with the plan's materials; pipelines for the plan's models are built if not cached yet.
-    RenderOutput render(const FrameSettings& frame, const ShadingPlan& plan);
+  // Renders with the plan's materials; pipelines for the plan's models are built if not cached yet.
+  RenderOutput render(const FrameSettings& frame, const ShadingPlan& plan);
 
-    const RenderTargets& targets() const { return targets_; }
-    const GpuScene& gpu_scene() const { return gpu_scene_; }
-    std::vector<ShadingModel> built_pipelines() const;  // ascending GLSL id
+  const RenderTargets& targets() const { return targets_; }
+  const GpuScene& gpu_scene() const { return gpu_scene_; }
+  std::vector<ShadingModel> built_pipelines() const;  // ascending GLSL id
 
-private:
-    const vk::GraphicsPipeline& pipeline(const ShadingModel& model);
+ private:
+  const vk::GraphicsPipeline& pipeline(const ShadingModel& model);
 
-    const vk::Device& device_;
-    const Scene& scene_;
-    RenderTargets targets_;
-    GpuScene gpu_scene_;
-    vk::Buffer frame_;
-    vk::Buffer materials_;
-    vk::PipelineLayout layout_;
-    VkDescriptorSet set_ = VK_NULL_HANDLE;
-    vk::ShaderModule vertex_;
-    vk::ShaderModule fragment_;
-    std::map<int, std::pair<ShadingModel, std::unique_ptr<vk::GraphicsPipeline>>> pipelines_;
-    std::optional<vk::TimestampQueries> timestamps_;
-    double pending_pipeline_ms_ = 0.0;
+  const vk::Device& device_;
+  const Scene& scene_;
+  RenderTargets targets_;
+  GpuScene gpu_scene_;
+  vk::Buffer frame_;
+  vk::Buffer materials_;
+  vk::PipelineLayout layout_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  vk::ShaderModule vertex_;
+  vk::ShaderModule fragment_;
+  std::map<int, std::pair<ShadingModel, std::unique_ptr<vk::GraphicsPipeline>>> pipelines_;
+  std::optional<vk::TimestampQueries> timestamps_;
+  double pending_pipeline_ms_ = 0.0;
 };
 
 }  // namespace fcomb::render

@@ -30,17 +30,17 @@
 namespace fcomb::render {
 
 struct ShadingModel {
-    std::string name;      // CLI and output name: "f_comb", "f_comb_fit", ...
-    int glsl_id = 0;       // FCOMB_MODEL_* in shaders/include/fcomb/lobe.glsl
-    Model reference;       // the host model whose coefficients (and double reference) it uses
-    bool fit_in_shader = false;  // f_comb_fit: only n is passed, the shader derives the rest
-    enum class Brdf { none, cook_torrance, low_abc };
-    Brdf brdf = Brdf::none;      // a physically based BRDF (reference is then blinn_phong, the lobe n comes from)
+  std::string name;            // CLI and output name: "f_comb", "f_comb_fit", ...
+  int glsl_id = 0;             // FCOMB_MODEL_* in shaders/include/fcomb/lobe.glsl
+  Model reference;             // the host model whose coefficients (and double reference) it uses
+  bool fit_in_shader = false;  // f_comb_fit: only n is passed, the shader derives the rest
+  enum class Brdf { none, cook_torrance, low_abc };
+  Brdf brdf = Brdf::none;  // a physically based BRDF (reference is then blinn_phong, the lobe n comes from)
 
-    bool uses_reflection() const { return reference == Model::phong; }  // c = R.V instead of N.H
-    bool is_brdf() const { return brdf != Brdf::none; }
-    bool operator==(const ShadingModel& o) const { return glsl_id == o.glsl_id; }
-    bool operator<(const ShadingModel& o) const { return glsl_id < o.glsl_id; }
+  bool uses_reflection() const { return reference == Model::phong; }  // c = R.V instead of N.H
+  bool is_brdf() const { return brdf != Brdf::none; }
+  bool operator==(const ShadingModel& o) const { return glsl_id == o.glsl_id; }
+  bool operator<(const ShadingModel& o) const { return glsl_id < o.glsl_id; }
 };
 
 std::vector<ShadingModel> all_shading_models();
@@ -52,13 +52,13 @@ std::string shading_model_names();  // "blinn_phong, phong, ..." for messages
 // fcomb::DomainError unless `fallback_to_exact`, which substitutes the exact solve. n outside the source's domain
 // throws DomainError.
 struct CoefficientSet {
-    ShadingModel model;
-    double n = 0.0;
-    CoeffSource source = CoeffSource::exact;
-    gpu::LobeParams params{};               // lobe models (shape.x = n for the BRDFs too)
-    std::array<float, 4> brdf_params{};     // BRDFs: cook_torrance (alpha^2, F0, 0, 0), low_abc (A, B, C, F0)
-    double specular_scale = 1.0;            // s unnormalised (see the top of this file)
-    double specular_scale_normalized = 1.0; // s with --normalize: (n + 2) / 2 for the lobes
+  ShadingModel model;
+  double n = 0.0;
+  CoeffSource source = CoeffSource::exact;
+  gpu::LobeParams params{};                // lobe models (shape.x = n for the BRDFs too)
+  std::array<float, 4> brdf_params{};      // BRDFs: cook_torrance (alpha^2, F0, 0, 0), low_abc (A, B, C, F0)
+  double specular_scale = 1.0;             // s unnormalised (see the top of this file)
+  double specular_scale_normalized = 1.0;  // s with --normalize: (n + 2) / 2 for the lobes
 };
 CoefficientSet make_coefficients(const ShadingModel& model, double n, CoeffSource source, bool fallback_to_exact);
 

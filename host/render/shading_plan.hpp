@@ -15,24 +15,24 @@
 namespace fcomb::render {
 
 struct ShadingOptions {
-    ShadingModel default_model;           // for materials without extras.fcomb.model
-    bool force_model = false;             // true: default_model for every material (--model given, compare)
-    CoeffSource source = CoeffSource::exact;
-    bool fallback_to_exact = false;       // a model without `source` uses exact instead of failing (compare)
-    std::optional<double> shininess;      // --shininess: overrides every material
-    bool normalize = false;               // --normalize: specular scale (n + 2) / 2
-    // --max-error: per material, the cheapest model (by `costs`) whose max abs error at the material's n is within
-    // this budget; overrides the models above. Only the pipelines chosen are built.
-    std::optional<double> max_error;
-    std::vector<ModelCost> costs = default_model_costs();
+  ShadingModel default_model;  // for materials without extras.fcomb.model
+  bool force_model = false;    // true: default_model for every material (--model given, compare)
+  CoeffSource source = CoeffSource::exact;
+  bool fallback_to_exact = false;   // a model without `source` uses exact instead of failing (compare)
+  std::optional<double> shininess;  // --shininess: overrides every material
+  bool normalize = false;           // --normalize: specular scale (n + 2) / 2
+  // --max-error: per material, the cheapest model (by `costs`) whose max abs error at the material's n is within
+  // this budget; overrides the models above. Only the pipelines chosen are built.
+  std::optional<double> max_error;
+  std::vector<ModelCost> costs = default_model_costs();
 };
 
 struct ShadingPlan {
-    std::vector<CoefficientSet> sets;       // distinct (model, n), in first-use order
-    std::vector<uint32_t> material_set;     // per scene material: index into sets
-    std::vector<Shininess> shininess;       // per scene material: n and where it came from
-    std::vector<ShadingModel> pipelines;    // distinct models, ascending GLSL id: one pipeline each
-    std::vector<gpu_layout::Material> gpu;  // per scene material
+  std::vector<CoefficientSet> sets;       // distinct (model, n), in first-use order
+  std::vector<uint32_t> material_set;     // per scene material: index into sets
+  std::vector<Shininess> shininess;       // per scene material: n and where it came from
+  std::vector<ShadingModel> pipelines;    // distinct models, ascending GLSL id: one pipeline each
+  std::vector<gpu_layout::Material> gpu;  // per scene material
 };
 
 // Throws InputError for an unknown extras.fcomb.model or an out-of-range shininess, fcomb::DomainError for a

@@ -18,8 +18,8 @@ enum class ShininessOrigin { cli, extras, roughness };
 std::string_view to_string(ShininessOrigin o);
 
 struct Shininess {
-    double n = 1.0;
-    ShininessOrigin origin = ShininessOrigin::roughness;
+  double n = 1.0;
+  ShininessOrigin origin = ShininessOrigin::roughness;
 };
 
 // The mapping above for one roughness value (r clamped to [0, 1]).

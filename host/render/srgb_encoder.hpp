@@ -13,15 +13,15 @@
 namespace fcomb::render {
 
 class Srgb8Encoder {
-public:
-    Srgb8Encoder();
-    uint8_t encode(float linear) const;           // == srgb_encode_8bit(linear), NaN and negatives -> 0
-    Rgb8Image encode(const FloatImage& image) const;  // == to_srgb8(image)
-    // The smallest float that encodes to `code` or more (code 1..255).
-    float lower_bound(int code) const { return lower_[static_cast<std::size_t>(code)]; }
+ public:
+  Srgb8Encoder();
+  uint8_t encode(float linear) const;               // == srgb_encode_8bit(linear), NaN and negatives -> 0
+  Rgb8Image encode(const FloatImage& image) const;  // == to_srgb8(image)
+  // The smallest float that encodes to `code` or more (code 1..255).
+  float lower_bound(int code) const { return lower_[static_cast<std::size_t>(code)]; }
 
-private:
-    std::array<float, 256> lower_{};  // [0] unused
+ private:
+  std::array<float, 256> lower_{};  // [0] unused
 };
 
 }  // namespace fcomb::render

@@ -19,26 +19,26 @@
 namespace fcomb::view {
 
 struct ViewerOptions {
-    std::string scene_label;            // the title's scene name
-    render::FrameOptions frame;         // initial size, camera, light, ambient
-    render::ShadingOptions shading;     // as `render` would plan it
-    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
-    uint64_t frames = 0;                // 0: until the window closes or Esc / Q
-    bool overlay = true;
-    bool read_back = false;             // read every presented image back from the swapchain (for --screenshot)
-    bool verbose = false;               // one stderr line per presented frame
+  std::string scene_label;         // the title's scene name
+  render::FrameOptions frame;      // initial size, camera, light, ambient
+  render::ShadingOptions shading;  // as `render` would plan it
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
+  uint64_t frames = 0;  // 0: until the window closes or Esc / Q
+  bool overlay = true;
+  bool read_back = false;  // read every presented image back from the swapchain (for --screenshot)
+  bool verbose = false;    // one stderr line per presented frame
 };
 
 struct ViewerResult {
-    uint64_t frames = 0;
-    double first_frame_ms = 0.0;  // includes building the first pipeline
-    double mean_frame_ms = 0.0;   // frames after the first (0 when there was one): render + encode + present
-    double mean_render_ms = 0.0;  // of those, the renderer's submit + wait + readback
-    std::string model;
-    std::string shininess;
-    VkExtent2D extent{};
-    VkFormat format = VK_FORMAT_UNDEFINED;
-    std::optional<render::Rgb8Image> last_presented;  // with read_back: the last image, read from the swapchain
+  uint64_t frames = 0;
+  double first_frame_ms = 0.0;  // includes building the first pipeline
+  double mean_frame_ms = 0.0;   // frames after the first (0 when there was one): render + encode + present
+  double mean_render_ms = 0.0;  // of those, the renderer's submit + wait + readback
+  std::string model;
+  std::string shininess;
+  VkExtent2D extent{};
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  std::optional<render::Rgb8Image> last_presented;  // with read_back: the last image, read from the swapchain
 };
 
 // `device` must present to `surface` (checked: vk::UnsupportedError otherwise). Throws render::InputError /

@@ -31,7 +31,8 @@ TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
   const ThroughputResult r = measure_throughput(*device_, o);
   ASSERT_EQ(r.kernels.size(), o.kernels.size());
   const auto cosines = benchmark_cosines(o.shininess, o.invocations, o.distribution);
-  const float step = static_cast<float>(0.01 * (1.25 * ModelInstance(Model::f_comb, 80.0).comb()->kub2.u_tail) / 80.0 / 4);
+  const float step =
+      static_cast<float>(0.01 * (1.25 * ModelInstance(Model::f_comb, 80.0).comb()->kub2.u_tail) / 80.0 / 4);
   for (const auto& k : r.kernels) {
     EXPECT_EQ(k.time_ns.count, 3u) << k.kernel.name;
     EXPECT_GT(k.time_ns.median, 0.0) << k.kernel.name;
@@ -41,8 +42,9 @@ TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
     if (k.kernel.name == "empty") continue;
     // Every kernel computes its coefficients' model (F_COMB's other forms are F_COMB), except the in-shader fits.
     // F_PIECES computes the fit at 1e-3 (host/bench/throughput.cpp).
-    const ModelInstance model = k.kernel.name == "f_comb_fit" ? ModelInstance(Model::f_comb, 80.0, CoeffSource::paper_fit)
-                                                              : ModelInstance(k.kernel.coefficients, 80.0);
+    const ModelInstance model = k.kernel.name == "f_comb_fit"
+                                    ? ModelInstance(Model::f_comb, 80.0, CoeffSource::paper_fit)
+                                    : ModelInstance(k.kernel.coefficients, 80.0);
     const CubicPieces pieces = fit_cubic_pieces(80.0, 1e-3);
     const gpu::LobeParams brdf_block = k.kernel.brdf ? brdf_bench_block(k.kernel.model_id, 80.0) : gpu::LobeParams{};
     auto ref = [&](float c) {

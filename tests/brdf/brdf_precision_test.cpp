@@ -88,8 +88,9 @@ std::vector<uint32_t> compile(Model m, const fcomb::brdf::Source& source) {
   const auto spv = dir / fmt::format("{}.comp.spv", stem);
   std::ofstream(src) << kernel_source(m, source);
   std::filesystem::remove(spv);
-  const std::string cmd = fmt::format("\"{}\" --target-env=vulkan1.1 -o \"{}\" \"{}\" && \"{}\" --target-env vulkan1.1 \"{}\"",
-                                      FCOMB_GLSLC, spv.string(), src.string(), FCOMB_SPIRV_VAL, spv.string());
+  const std::string cmd =
+      fmt::format("\"{}\" --target-env=vulkan1.1 -o \"{}\" \"{}\" && \"{}\" --target-env vulkan1.1 \"{}\"", FCOMB_GLSLC,
+                  spv.string(), src.string(), FCOMB_SPIRV_VAL, spv.string());
   if (std::system(cmd.c_str()) != 0) {
     ADD_FAILURE() << "compiling " << src << " failed: " << cmd;
     return {};
@@ -102,8 +103,8 @@ std::vector<double> shininess_grid(Model m, const fcomb::brdf::Source& source) {
   std::vector<double> ns;
   constexpr int kLog = 240;
   for (int i = 0; i <= kLog; ++i) ns.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / kLog));
-  for (double n : {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0, 16.0, 17.0, 18.0,
-                   19.0, 20.0, 2.5, 2.9, 3.5, 3.7, 80.0, 256.0, 1000.0}) {
+  for (double n : {1.0,  2.0,  3.0,  4.0,  5.0,  6.0,  7.0, 8.0, 9.0, 10.0, 11.0, 12.0,  13.0,  14.0,
+                   15.0, 16.0, 17.0, 18.0, 19.0, 20.0, 2.5, 2.9, 3.5, 3.7,  80.0, 256.0, 1000.0}) {
     if (n >= lo && n <= hi) ns.push_back(n);
   }
   for (double& n : ns) n = static_cast<float>(n);  // what the shader gets
@@ -232,9 +233,9 @@ class BrdfPrecisionBase : public ::testing::TestWithParam<Param> {
       const Cuts gc{g.shape[1], m == Model::f_kv ? -1.0 : static_cast<double>(g.shape[2])};
       if (inst.cubic() || inst.comb() || inst.minimax()) {
         const auto host_block = fcomb::gpu::lobe_params(inst);
-        const std::array<double, 4> b_host = inst.cubic()    ? inst.cubic()->b
-                                             : inst.comb()   ? inst.comb()->kub2.b
-                                                             : inst.minimax()->b;
+        const std::array<double, 4> b_host = inst.cubic()  ? inst.cubic()->b
+                                             : inst.comb() ? inst.comb()->kub2.b
+                                                           : inst.minimax()->b;
         for (int k = 0; k < 4; ++k) {
           const double db = std::abs(g.cubic[k] - b_host[static_cast<std::size_t>(k)]);
           if (!(db <= r.block)) r.block = std::isnan(db) ? 1e9 : db, r.block_n = n;
@@ -274,11 +275,12 @@ class BrdfPrecisionBase : public ::testing::TestWithParam<Param> {
     const std::string label = source.coeffs == fcomb::CoeffSource::exact && !source.connect
                                   ? std::string(fcomb::to_string(m))
                                   : fcomb::brdf::file_name(m, source);
-    fmt::print("{:>15}: value {:.2e} (n = {:.4g}, c = {:.9g}), slider range {:.2e}; tail {:.2e} (n = {:.4g}), "
-               "junction {:.2e} (n = {:.4g}); cubic coefficients {:.2e} (n = {:.4g}; host block's float rounding {:.2e}); "
-               "{} samples, {} between cuts\n",
-               label, r.value, r.value_n, r.value_c, r.value_slider, r.tail, r.tail_n, r.junction, r.junction_n, r.block,
-               r.block_n, r.block_rounding, r.samples, r.at_cuts);
+    fmt::print(
+        "{:>15}: value {:.2e} (n = {:.4g}, c = {:.9g}), slider range {:.2e}; tail {:.2e} (n = {:.4g}), "
+        "junction {:.2e} (n = {:.4g}); cubic coefficients {:.2e} (n = {:.4g}; host block's float rounding {:.2e}); "
+        "{} samples, {} between cuts\n",
+        label, r.value, r.value_n, r.value_c, r.value_slider, r.tail, r.tail_n, r.junction, r.junction_n, r.block,
+        r.block_n, r.block_rounding, r.samples, r.at_cuts);
     return r;
   }
 
@@ -327,7 +329,9 @@ TEST_P(BrdfPrecision, ExportedMathMatchesHost) {
 INSTANTIATE_TEST_SUITE_P(Models, BrdfPrecision,
                          ::testing::Values(Model::f_kv, Model::f_kub, Model::f_kub2, Model::f_comb,
                                            Model::f_comb_minimax),
-                         [](const ::testing::TestParamInfo<Model>& p) { return std::string(fcomb::to_string(p.param)); });
+                         [](const ::testing::TestParamInfo<Model>& p) {
+                           return std::string(fcomb::to_string(p.param));
+                         });
 
 // The paper's sources: the same three measures against ModelInstance(model, n, source, connect).
 struct SourceCase {

@@ -41,7 +41,9 @@ TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
     EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
     EXPECT_EQ(v.checked, v.inputs * r.shininess) << v.variant.name;
     // The grid's inputs, plus float16's three hard t, plus F_PIECES' 5 per piece boundary per lobe.
-    const std::size_t own = v.variant.precision == Precision::fp16 ? 3 : v.variant.block == Block::pieces ? 5 * r.shininess : 0;
+    const std::size_t own = v.variant.precision == Precision::fp16 ? 3
+                            : v.variant.block == Block::pieces     ? 5 * r.shininess
+                                                                   : 0;
     if (v.variant.block == Block::brdf) {
       EXPECT_EQ(v.inputs, brdf_tuples().size() / 4) << v.variant.name;  // the tuples alone, not the cosine grid
     } else if (v.variant.block == Block::pieces) {
@@ -60,8 +62,8 @@ TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
 TEST_F(Conform, Float32ModelsMeetTheAbsoluteTarget) {
   const ConformReport r = run_conformance(*device_, ConformOptions{});
   for (const auto& v : r.results) {
-    if (v.variant.precision != Precision::fp32 || v.variant.block == Block::brdf || v.variant.reference == Model::blinn_phong ||
-        v.variant.reference == Model::phong) {
+    if (v.variant.precision != Precision::fp32 || v.variant.block == Block::brdf ||
+        v.variant.reference == Model::blinn_phong || v.variant.reference == Model::phong) {
       continue;
     }
     EXPECT_LE(v.max_abs_vs_reference, kAbsoluteTarget) << v.variant.name;
@@ -188,7 +190,7 @@ TEST_F(Conform, BrdfsPassWithADerivedTolerance) {
     EXPECT_EQ(v.unwritten, 0u);
     EXPECT_EQ(v.non_finite, 0u);
     EXPECT_EQ(v.out_of_range, 0u);
-    EXPECT_TRUE(v.bands.empty());  // no error vs c^n
+    EXPECT_TRUE(v.bands.empty());                              // no error vs c^n
     EXPECT_GT(v.max_tolerance_ratio, 1e-3) << v.variant.name;  // else the bound is too loose to catch anything
     EXPECT_LT(v.max_tolerance_ratio, 1.0) << v.variant.name;
     RecordProperty(v.variant.name + "_max_tolerance_ratio", fmt::format("{:.3g}", v.max_tolerance_ratio));

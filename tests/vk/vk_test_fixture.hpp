@@ -17,45 +17,45 @@ inline std::string spirv_path(const char* name) { return std::string(FCOMB_VK_TE
 
 // FCOMB_VK_TEST_DEVICE overrides the selector (default: first conformant device).
 inline std::string test_selector() {
-    const char* s = std::getenv("FCOMB_VK_TEST_DEVICE");
-    return s ? s : "";
+  const char* s = std::getenv("FCOMB_VK_TEST_DEVICE");
+  return s ? s : "";
 }
 
 inline InstanceOptions validated() {
-    InstanceOptions options;
-    options.validation = true;
-    options.synchronization_validation = true;
-    return options;
+  InstanceOptions options;
+  options.validation = true;
+  options.synchronization_validation = true;
+  return options;
 }
 
 class VkTest : public ::testing::Test {
-protected:
-    void SetUp() override {
-        instance.emplace(validated());
-        log = instance->shared_log();
-        make_device({});
-    }
+ protected:
+  void SetUp() override {
+    instance.emplace(validated());
+    log = instance->shared_log();
+    make_device({});
+  }
 
-    void make_device(const DeviceFeatures& features) {
-        device.reset();
-        DeviceOptions options;
-        options.selector = test_selector();
-        options.features = features;
-        device.emplace(*instance, options);
-    }
+  void make_device(const DeviceFeatures& features) {
+    device.reset();
+    DeviceOptions options;
+    options.selector = test_selector();
+    options.features = features;
+    device.emplace(*instance, options);
+  }
 
-    void TearDown() override {
-        device.reset();
-        instance.reset();
-        if (expect_clean) {
-            EXPECT_EQ(log->count(), 0u) << log->summary();
-        }
+  void TearDown() override {
+    device.reset();
+    instance.reset();
+    if (expect_clean) {
+      EXPECT_EQ(log->count(), 0u) << log->summary();
     }
+  }
 
-    std::optional<Instance> instance;
-    std::optional<Device> device;
-    std::shared_ptr<MessageLog> log;
-    bool expect_clean = true;  // the deliberate-error test turns this off
+  std::optional<Instance> instance;
+  std::optional<Device> device;
+  std::shared_ptr<MessageLog> log;
+  bool expect_clean = true;  // the deliberate-error test turns this off
 };
 
 }  // namespace fcomb::vk::test

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <cstring>
 
-#include <fcomb/gpu/lobe_params.hpp>  // fcomb::gpu::LobeParams, lobe_params, glsl_model_id
+#include <fcomb/gpu/lobe_params.hpp>    // fcomb::gpu::LobeParams, lobe_params, glsl_model_id
 #include <fcomb/gpu/pieces_params.hpp>  // fcomb::gpu::PiecesParams, pieces_params (and fit_cubic_pieces)
-#include <fcomb/models/domain.hpp>    // fcomb::DomainError
-#include <fcomb/models/model.hpp>     // fcomb::ModelInstance, Model, to_string, parse_model
+#include <fcomb/models/domain.hpp>      // fcomb::DomainError
+#include <fcomb/models/model.hpp>       // fcomb::ModelInstance, Model, to_string, parse_model
 
 int main() {
   // F_COMB at n = 80 with exact coefficients (the default source); a few microseconds, once per material.

@@ -9,32 +9,32 @@
 namespace fcomb::vk {
 
 class Fence {
-public:
-    explicit Fence(const Device& device, bool signaled = false);
-    VkFence handle() const noexcept { return fence_.get(); }
-    // Throws Error "GPU timeout" on VK_TIMEOUT.
-    void wait(std::chrono::milliseconds timeout = kDefaultGpuTimeout) const;
-    void reset() const;
-    // Drops ownership without destroying (the GPU may still signal it after a timeout).
-    void leak() noexcept { fence_.release(); }
+ public:
+  explicit Fence(const Device& device, bool signaled = false);
+  VkFence handle() const noexcept { return fence_.get(); }
+  // Throws Error "GPU timeout" on VK_TIMEOUT.
+  void wait(std::chrono::milliseconds timeout = kDefaultGpuTimeout) const;
+  void reset() const;
+  // Drops ownership without destroying (the GPU may still signal it after a timeout).
+  void leak() noexcept { fence_.release(); }
 
-private:
-    VkDevice device_ = VK_NULL_HANDLE;
-    DeviceHandle<VkFence, vkDestroyFence> fence_;
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  DeviceHandle<VkFence, vkDestroyFence> fence_;
 };
 
 // Command buffers allocated here are freed with the pool.
 class CommandPool {
-public:
-    explicit CommandPool(const Device& device,
-                         VkCommandPoolCreateFlags flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
-    VkCommandPool handle() const noexcept { return pool_.get(); }
-    VkCommandBuffer allocate() const;
-    void reset() const;
+ public:
+  explicit CommandPool(const Device& device,
+                       VkCommandPoolCreateFlags flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT);
+  VkCommandPool handle() const noexcept { return pool_.get(); }
+  VkCommandBuffer allocate() const;
+  void reset() const;
 
-private:
-    VkDevice device_ = VK_NULL_HANDLE;
-    DeviceHandle<VkCommandPool, vkDestroyCommandPool> pool_;
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  DeviceHandle<VkCommandPool, vkDestroyCommandPool> pool_;
 };
 
 void begin(VkCommandBuffer command_buffer,

@@ -10,21 +10,21 @@
 namespace fcomb::vk {
 
 class Error : public std::runtime_error {
-public:
-    // result stays VK_SUCCESS for failures that are not a Vulkan return code (missing feature, bad SPIR-V...).
-    explicit Error(const std::string& message, VkResult result = VK_SUCCESS);
-    VkResult result() const noexcept { return result_; }
+ public:
+  // result stays VK_SUCCESS for failures that are not a Vulkan return code (missing feature, bad SPIR-V...).
+  explicit Error(const std::string& message, VkResult result = VK_SUCCESS);
+  VkResult result() const noexcept { return result_; }
 
-private:
-    VkResult result_;
+ private:
+  VkResult result_;
 };
 
 // A capability the device or the surface lacks (it cannot present to the surface, the surface has no area or does
 // not offer the usage or format needed): not a failed call and not a misuse by the caller, so a program that took
 // the device and window from its user reports it as bad input.
 class UnsupportedError : public Error {
-public:
-    explicit UnsupportedError(const std::string& message) : Error(message) {}
+ public:
+  explicit UnsupportedError(const std::string& message) : Error(message) {}
 };
 
 // "VK_ERROR_DEVICE_LOST"; unknown values print as "VkResult(<n>)".

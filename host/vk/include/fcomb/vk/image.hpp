@@ -11,33 +11,33 @@
 namespace fcomb::vk {
 
 struct ImageDesc {
-    VkFormat format = VK_FORMAT_UNDEFINED;
-    uint32_t width = 0;
-    uint32_t height = 0;
-    VkImageUsageFlags usage = 0;
-    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-    // COLOR, DEPTH or DEPTH|STENCIL; the view covers every aspect given here.
-    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  uint32_t width = 0;
+  uint32_t height = 0;
+  VkImageUsageFlags usage = 0;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  // COLOR, DEPTH or DEPTH|STENCIL; the view covers every aspect given here.
+  VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
 };
 
 // Optimal tiling, one mip level, one layer, exclusive to the device's queue, created in VK_IMAGE_LAYOUT_UNDEFINED.
 // Memory: DEVICE_LOCAL preferred, any type the image accepts otherwise (lavapipe has only one).
 class Image {
-public:
-    // Checks width/height against maxImageDimension2D and the sample count against the format first, so a too large
-    // or unsupported request is an Error naming the limit rather than a driver failure.
-    Image(const Device& device, const ImageDesc& desc);
+ public:
+  // Checks width/height against maxImageDimension2D and the sample count against the format first, so a too large
+  // or unsupported request is an Error naming the limit rather than a driver failure.
+  Image(const Device& device, const ImageDesc& desc);
 
-    VkImage handle() const noexcept { return image_.get(); }
-    VkImageView view() const noexcept { return view_.get(); }
-    const ImageDesc& desc() const noexcept { return desc_; }
-    VkExtent2D extent() const noexcept { return {desc_.width, desc_.height}; }
+  VkImage handle() const noexcept { return image_.get(); }
+  VkImageView view() const noexcept { return view_.get(); }
+  const ImageDesc& desc() const noexcept { return desc_; }
+  VkExtent2D extent() const noexcept { return {desc_.width, desc_.height}; }
 
-private:
-    ImageDesc desc_;
-    DeviceHandle<VkDeviceMemory, vkFreeMemory> memory_;
-    DeviceHandle<VkImage, vkDestroyImage> image_;      // after memory_: destroyed before it
-    DeviceHandle<VkImageView, vkDestroyImageView> view_;  // last: destroyed first
+ private:
+  ImageDesc desc_;
+  DeviceHandle<VkDeviceMemory, vkFreeMemory> memory_;
+  DeviceHandle<VkImage, vkDestroyImage> image_;         // after memory_: destroyed before it
+  DeviceHandle<VkImageView, vkDestroyImageView> view_;  // last: destroyed first
 };
 
 // Whether `format` with optimal tiling has every bit of `features`.

@@ -13,52 +13,53 @@ namespace fcomb::vk {
 
 // One buffer binding; range VK_WHOLE_SIZE binds from offset to the end.
 struct BufferRange {
-    BufferRange(const Buffer& b) noexcept : buffer(b.handle()) {}  // NOLINT: implicit by design
-    BufferRange(VkBuffer b, VkDeviceSize o = 0, VkDeviceSize r = VK_WHOLE_SIZE) noexcept : buffer(b), offset(o), range(r) {}
-    VkBuffer buffer;
-    VkDeviceSize offset = 0;
-    VkDeviceSize range = VK_WHOLE_SIZE;
+  BufferRange(const Buffer& b) noexcept : buffer(b.handle()) {}  // NOLINT: implicit by design
+  BufferRange(VkBuffer b, VkDeviceSize o = 0, VkDeviceSize r = VK_WHOLE_SIZE) noexcept
+      : buffer(b), offset(o), range(r) {}
+  VkBuffer buffer;
+  VkDeviceSize offset = 0;
+  VkDeviceSize range = VK_WHOLE_SIZE;
 };
 
 struct DescriptorBinding {
-    VkDescriptorType type = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;  // uniform or storage buffer
-    VkShaderStageFlags stages = VK_SHADER_STAGE_ALL_GRAPHICS;
+  VkDescriptorType type = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;  // uniform or storage buffer
+  VkShaderStageFlags stages = VK_SHADER_STAGE_ALL_GRAPHICS;
 };
 
 struct PipelineLayoutDesc {
-    std::vector<DescriptorBinding> bindings;  // binding i = bindings[i], one descriptor each, set 0
-    uint32_t push_constant_size = 0;          // bytes, multiple of 4, at most maxPushConstantsSize
-    VkShaderStageFlags push_constant_stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    uint32_t max_sets = 1;
+  std::vector<DescriptorBinding> bindings;  // binding i = bindings[i], one descriptor each, set 0
+  uint32_t push_constant_size = 0;          // bytes, multiple of 4, at most maxPushConstantsSize
+  VkShaderStageFlags push_constant_stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  uint32_t max_sets = 1;
 };
 
 // Descriptor-set layout + pipeline layout + a pool for its sets. Graphics pipelines that differ only in
 // specialization constants share one; a ComputePipeline owns one.
 class PipelineLayout {
-public:
-    PipelineLayout(const Device& device, const PipelineLayoutDesc& desc);
-    VkPipelineLayout handle() const noexcept { return layout_.get(); }
-    VkDescriptorSetLayout set_layout() const noexcept { return set_layout_.get(); }
-    const PipelineLayoutDesc& desc() const noexcept { return desc_; }
+ public:
+  PipelineLayout(const Device& device, const PipelineLayoutDesc& desc);
+  VkPipelineLayout handle() const noexcept { return layout_.get(); }
+  VkDescriptorSetLayout set_layout() const noexcept { return set_layout_.get(); }
+  const PipelineLayoutDesc& desc() const noexcept { return desc_; }
 
-    // One buffer per binding, in binding order.
-    VkDescriptorSet allocate_set(const std::vector<BufferRange>& buffers);
-    void update_set(VkDescriptorSet set, const std::vector<BufferRange>& buffers) const;
-    void bind_set(VkCommandBuffer cb, VkDescriptorSet set,
-                  VkPipelineBindPoint bind_point = VK_PIPELINE_BIND_POINT_GRAPHICS) const;
-    void push_constants(VkCommandBuffer cb, const void* data, uint32_t bytes, uint32_t offset = 0) const;
-    template <typename T>
-    void push(VkCommandBuffer cb, const T& data) const {
-        push_constants(cb, &data, static_cast<uint32_t>(sizeof(T)));
-    }
+  // One buffer per binding, in binding order.
+  VkDescriptorSet allocate_set(const std::vector<BufferRange>& buffers);
+  void update_set(VkDescriptorSet set, const std::vector<BufferRange>& buffers) const;
+  void bind_set(VkCommandBuffer cb, VkDescriptorSet set,
+                VkPipelineBindPoint bind_point = VK_PIPELINE_BIND_POINT_GRAPHICS) const;
+  void push_constants(VkCommandBuffer cb, const void* data, uint32_t bytes, uint32_t offset = 0) const;
+  template <typename T>
+  void push(VkCommandBuffer cb, const T& data) const {
+    push_constants(cb, &data, static_cast<uint32_t>(sizeof(T)));
+  }
 
-private:
-    VkDevice device_ = VK_NULL_HANDLE;
-    PipelineLayoutDesc desc_;
-    uint32_t sets_allocated_ = 0;
-    DeviceHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout> set_layout_;
-    DeviceHandle<VkPipelineLayout, vkDestroyPipelineLayout> layout_;
-    DeviceHandle<VkDescriptorPool, vkDestroyDescriptorPool> pool_;
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  PipelineLayoutDesc desc_;
+  uint32_t sets_allocated_ = 0;
+  DeviceHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout> set_layout_;
+  DeviceHandle<VkPipelineLayout, vkDestroyPipelineLayout> layout_;
+  DeviceHandle<VkDescriptorPool, vkDestroyDescriptorPool> pool_;
 };
 
 }  // namespace fcomb::vk

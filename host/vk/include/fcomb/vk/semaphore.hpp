@@ -6,12 +6,12 @@
 namespace fcomb::vk {
 
 class Semaphore {
-public:
-    explicit Semaphore(const Device& device);
-    VkSemaphore handle() const noexcept { return semaphore_.get(); }
+ public:
+  explicit Semaphore(const Device& device);
+  VkSemaphore handle() const noexcept { return semaphore_.get(); }
 
-private:
-    DeviceHandle<VkSemaphore, vkDestroySemaphore> semaphore_;
+ private:
+  DeviceHandle<VkSemaphore, vkDestroySemaphore> semaphore_;
 };
 
 }  // namespace fcomb::vk

@@ -21,13 +21,13 @@ std::vector<uint32_t> spirv_from_bytes(std::span<const std::byte> bytes);
 std::vector<uint32_t> load_spirv(const std::filesystem::path& path);
 
 class ShaderModule {
-public:
-    ShaderModule(const Device& device, std::span<const uint32_t> words);
-    ShaderModule(const Device& device, const std::filesystem::path& spv_path);
-    VkShaderModule handle() const noexcept { return module_.get(); }
+ public:
+  ShaderModule(const Device& device, std::span<const uint32_t> words);
+  ShaderModule(const Device& device, const std::filesystem::path& spv_path);
+  VkShaderModule handle() const noexcept { return module_.get(); }
 
-private:
-    DeviceHandle<VkShaderModule, vkDestroyShaderModule> module_;
+ private:
+  DeviceHandle<VkShaderModule, vkDestroyShaderModule> module_;
 };
 
 }  // namespace fcomb::vk
