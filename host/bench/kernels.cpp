@@ -25,8 +25,14 @@ constexpr Formulation kFormulations[] = {
 constexpr int kEmpty = 100;
 
 Kernel kernel_of(const CatalogueEntry& e, bool fp16) {
-  Kernel k{std::string(e.name) + (fp16 ? "_f16" : ""), e.glsl_id,     fp16,       e.model.value_or(Model::blinn_phong),
-           std::string(fp16 ? "float16" : e.note),     e.is_pieces(), e.is_brdf()};
+  Kernel k;
+  k.name = std::string(e.name) + (fp16 ? "_f16" : "");
+  k.model_id = e.glsl_id;
+  k.fp16 = fp16;
+  k.coefficients = e.model.value_or(Model::blinn_phong);  // the BRDFs' and F_PIECES' blocks are their own
+  k.note = fp16 ? "float16" : e.note;
+  k.pieces = e.is_pieces();
+  k.brdf = e.is_brdf();
   k.label = std::string(e.label) + (fp16 ? " fp16" : "");
   return k;
 }
@@ -34,8 +40,11 @@ Kernel kernel_of(const CatalogueEntry& e, bool fp16) {
 }  // namespace
 
 std::vector<Kernel> all_kernels(bool with_fp16) {
-  std::vector<Kernel> k = {{"empty", kEmpty, false, Model::f_comb, "loop overhead: returns c"}};
-  k.back().label = "empty";
+  std::vector<Kernel> k(1);
+  k[0].name = k[0].label = "empty";
+  k[0].model_id = kEmpty;
+  k[0].coefficients = Model::f_comb;
+  k[0].note = "loop overhead: returns c";
   for (const CatalogueEntry& e : kCatalogue) {
     if (!e.has(kBench)) continue;
     k.push_back(kernel_of(e, false));

@@ -12,9 +12,10 @@ namespace fcomb::bench {
 
 struct Kernel {
   std::string name;  // "f_comb", "f_comb_branch", "f_kub_f16", "empty", ...
-  int model_id;      // FCOMB_MODEL_* or FCOMB_BENCH_* (shaders/bench/bench_models.glsl)
+  int model_id = 0;  // FCOMB_MODEL_* or FCOMB_BENCH_* (shaders/bench/bench_models.glsl)
   bool fp16 = false;
-  Model coefficients;            // whose host coefficients the kernel reads (any, for models that take only n)
+  Model coefficients =
+      Model::blinn_phong;        // whose host coefficients the kernel reads (any, for models that take only n)
   std::string note;              // what the row means
   bool pieces = false;           // F_PIECES: reads an FcombPieces block (throughput_pieces.comp) fitted at 1e-3
   bool brdf = false;             // Cook-Torrance / Löw ABC: a BRDF of four cosines (brdf_bench_block), not a lobe of c
