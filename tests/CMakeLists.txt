@@ -24,6 +24,11 @@ gtest_discover_tests(fcomb_output_tests DISCOVERY_TIMEOUT 60)
 # The scenes in assets/ are exactly what their generators in tools/ produce, and structurally valid glTF.
 add_test(NAME assets COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/assets/check_assets.py)
 
+# Output safety end to end: full disk, inputs, folders, devices, FIFOs, streams, signals (README "Reliability").
+add_test(NAME output_safety COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.sh $<TARGET_FILE:fcomb>
+                                    ${PROJECT_SOURCE_DIR}/assets)
+set_tests_properties(output_safety PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300)
+
 # The command line: exit codes, one-line errors, well-formed JSON, no half-written files.
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:fcomb>)
 

@@ -79,7 +79,7 @@ expect 2 "analyze bad n-max" -- analyze --n-max 5 --out "$tmp/a"
 expect 0 "help" -- --help
 
 # No temporary files left behind by successful writes.
-if ls "$tmp"/*.tmp* >/dev/null 2>&1; then echo "FAIL: temporary files left"; failures=$((failures + 1)); fi
+if find "$tmp" -name '.fcomb-*' | grep -q .; then echo "FAIL: temporary files left"; failures=$((failures + 1)); fi
 
 echo "cli_contract: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]

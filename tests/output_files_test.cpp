@@ -2,7 +2,12 @@
 // temporaries or folders of its own behind.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <sys/stat.h>
+
+#include <csignal>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -38,8 +43,8 @@ class StagedOutputsTest : public ::testing::Test {
 
 TEST_F(StagedOutputsTest, NothingIsVisibleBeforeCommitAndEverythingAfter) {
   StagedOutputs out;
-  out.write_text(dir / "a.txt", "alpha");
-  out.write_text(dir / "sub" / "deeper" / "b.txt", "beta");
+  out.write(dir / "a.txt", "alpha");
+  out.write(dir / "sub" / "deeper" / "b.txt", "beta");
   EXPECT_FALSE(fs::exists(dir / "a.txt"));
   EXPECT_FALSE(fs::exists(dir / "sub" / "deeper" / "b.txt"));
   out.commit();
@@ -52,10 +57,10 @@ TEST_F(StagedOutputsTest, AFailureBeforeCommitKeepsTheOldFilesAndRemovesTheNewFo
   { std::ofstream(dir / "image.png") << "old image"; }
   {
     StagedOutputs out;
-    out.write_text(dir / "image.png", "new image");
-    out.write_text(dir / "new" / "folder" / "metrics.md", "table");
+    out.write(dir / "image.png", "new image");
+    out.write(dir / "new" / "folder" / "metrics.md", "table");
     // The last output cannot be written: its parent is a regular file.
-    EXPECT_THROW(out.write_text(dir / "image.png" / "x.json", "{}"), OutputError);
+    EXPECT_THROW(out.write(dir / "image.png" / "x.json", "{}"), OutputError);
   }  // destroyed without commit
   EXPECT_EQ(read(dir / "image.png"), "old image");
   EXPECT_FALSE(fs::exists(dir / "new"));
@@ -67,8 +72,9 @@ TEST_F(StagedOutputsTest, StagedPathIsBesideTheTargetAndOwnedUntilCommit) {
   const fs::path tmp = out.stage(dir / "x.bin");
   EXPECT_EQ(tmp.parent_path(), dir);
   EXPECT_NE(tmp, dir / "x.bin");
-  EXPECT_TRUE(fs::exists(tmp));  // created at once: staging proves the folder writable
-  EXPECT_EQ(out.stage(dir / "x.bin"), tmp);
+  EXPECT_TRUE(fs::exists(tmp));                         // created at once: staging proves the folder writable
+  EXPECT_THROW(out.stage(dir / "x.bin"), OutputError);  // one file, two outputs: one would be lost
+  EXPECT_EQ(out.staged(dir / "x.bin"), tmp);
   std::ofstream(tmp) << "payload";
   out.commit();
   EXPECT_FALSE(fs::exists(tmp));
@@ -83,6 +89,105 @@ TEST_F(StagedOutputsTest, WriteFileAtomicallyReplacesInPlace) {
   EXPECT_EQ(entries(dir), 1u);
   EXPECT_THROW(write_file_atomically(dir / "r.json" / "under_a_file", "3"), OutputError);
   EXPECT_EQ(read(dir / "r.json"), "2");
+}
+
+TEST_F(StagedOutputsTest, TheSameFileUnderTwoNamesIsRefused) {
+  StagedOutputs out;
+  out.stage(dir / "x.png");
+  EXPECT_THROW(out.stage(dir / "." / "x.png"), OutputError);
+  fs::create_symlink(dir / "x.png", dir / "link.png");
+  std::ofstream(dir / "x.png") << "old";
+  EXPECT_THROW(out.stage(dir / "link.png"), OutputError);
+}
+
+TEST_F(StagedOutputsTest, AnInputIsNeverAnOutput) {
+  std::ofstream(dir / "scene.gltf") << "{}";
+  std::ofstream(dir / "scene.bin") << "data";
+  {
+    StagedOutputs out;
+    out.protect_input(dir / "scene.gltf");
+    EXPECT_THROW(out.stage(dir / "scene.gltf"), OutputError);
+    out.stage(dir / "scene.bin");
+    EXPECT_THROW(out.protect_input(dir / "sub" / ".." / "scene.bin"), OutputError);  // protected after staging
+  }
+  EXPECT_EQ(read(dir / "scene.gltf"), "{}");
+  EXPECT_EQ(read(dir / "scene.bin"), "data");
+}
+
+TEST_F(StagedOutputsTest, FoldersAndDeviceNodesAreRefusedUpFront) {
+  fs::create_directories(dir / "folder");
+  StagedOutputs out;
+  EXPECT_THROW(out.stage(dir / "folder"), OutputError);
+  EXPECT_THROW(out.stage("/dev/null"), OutputError);  // renaming over it (as root) would destroy the device node
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_TRUE(fs::is_directory(dir / "folder"));
+}
+
+TEST_F(StagedOutputsTest, AFolderThatAppearsBeforeCommitStopsEveryRename) {
+  std::ofstream(dir / "a.txt") << "old a";
+  StagedOutputs out;
+  out.write(dir / "a.txt", "new a");
+  out.write(dir / "b.txt", "new b");
+  fs::create_directories(dir / "b.txt");
+  EXPECT_THROW(out.commit(), OutputError);
+  EXPECT_EQ(read(dir / "a.txt"), "old a");
+}
+
+TEST_F(StagedOutputsTest, AFailedRenameGivesTheReplacedTargetsTheirOldContents) {
+  std::ofstream(dir / "a.txt") << "old a";
+  std::ofstream(dir / "c.txt") << "old c";
+  {
+    StagedOutputs out;
+    out.write(dir / "a.txt", "new a");
+    out.write(dir / "b.txt", "new b");
+    out.write(dir / "c.txt", "new c");
+    // b's temporary becomes a folder: renaming a folder over a file that is not there works, so put a file there.
+    const fs::path tb = out.staged(dir / "b.txt");
+    fs::remove(tb);
+    fs::create_directories(tb / "inside");
+    std::ofstream(dir / "b.txt") << "old b";
+    EXPECT_THROW(out.commit(), OutputError);
+    fs::remove_all(tb);
+  }
+  EXPECT_EQ(read(dir / "a.txt"), "old a");  // renamed, then restored from its hard link
+  EXPECT_EQ(read(dir / "b.txt"), "old b");
+  EXPECT_EQ(read(dir / "c.txt"), "old c");  // never renamed
+  EXPECT_EQ(entries(dir), 3u);              // no temporaries or links left
+}
+
+TEST_F(StagedOutputsTest, AFifoIsWrittenNotReplaced) {
+  const fs::path fifo = dir / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string got;
+  std::thread reader([&] { got = read(fifo); });
+  write_file_atomically(fifo, "through the pipe");
+  reader.join();
+  EXPECT_EQ(got, "through the pipe");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+}
+
+TEST_F(StagedOutputsTest, ALongLegalNameFitsItsTemporary) {
+  const std::string name(250, 'n');  // NAME_MAX is 255: a ".tmpPID" suffix would not fit
+  write_file_atomically(dir / (name + ".png"), "ok");
+  EXPECT_EQ(read(dir / (name + ".png")), "ok");
+}
+
+TEST_F(StagedOutputsTest, AShortWriteIsAnErrorAndKeepsTheOldFile) {
+  std::ofstream(dir / "big.bin") << "old";
+  // A file size limit stands in for a full disk: write() fails with EFBIG, as with ENOSPC.
+  struct rlimit old {};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  auto* previous = std::signal(SIGXFSZ, SIG_IGN);
+  struct rlimit small = old;
+  small.rlim_cur = 4096;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  EXPECT_THROW(write_file_atomically(dir / "big.bin", std::string(100000, 'x')), OutputError);
+  EXPECT_THROW(write_bytes_checked(dir / "direct.bin", std::string(100000, 'x')), OutputError);
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, previous);
+  EXPECT_EQ(read(dir / "big.bin"), "old");
+  EXPECT_FALSE(fs::exists(dir / "direct.bin"));
+  EXPECT_EQ(entries(dir), 1u);
 }
 
 }  // namespace

@@ -39,7 +39,17 @@ const std::vector<double> kBudgetNs{1, 2, 5, 10, 20, 36, 80, 128, 256, 512, 1000
 
 int run(const AnalyzeOptions& o) {
   require_shininess(o.n_max, 256.0, kMaxShininess, "--n-max");
+  // More threads than this only costs start-up time (the sweep has ~10^4 rows): refuse before spawning them.
+  if (o.threads > 256)
+    throw DomainError(fmt::format("--threads must be in [0, 256] (0: all cores), not {}", o.threads));
   const std::filesystem::path out = o.out_dir;
+  // The seven files (and --json) appear together or not at all; staged now, an unwritable one fails before the sweep.
+  StagedOutputs outputs;
+  for (const char* f :
+       {"analyze.md", "metrics.csv", "sources.csv", "curves.csv", "connect.csv", "near_connect.csv", "analyze.json"}) {
+    outputs.stage(out / f);
+  }
+  if (!o.json_path.empty()) outputs.stage(o.json_path);
   auto progress = [&](const std::string& what) {
     if (!o.quiet) std::fprintf(stderr, "fcomb analyze: %s\n", what.c_str());
   };
@@ -63,20 +73,21 @@ int run(const AnalyzeOptions& o) {
   std::fputs(markdown.c_str(), stdout);
 
   progress("writing " + out.string());
-  write_file_atomically(out / "analyze.md", markdown);
-  write_file_atomically(out / "metrics.csv", metrics_csv(rows));
-  write_file_atomically(out / "sources.csv", source_distance_csv(distances));
-  write_file_atomically(out / "curves.csv", curves_csv({36.0, 70.0, 80.0}));
-  write_file_atomically(out / "connect.csv", connect_csv());
-  write_file_atomically(out / "near_connect.csv", near_connect_csv({36.0, 70.0, 80.0, 150.0}));
+  outputs.write(out / "analyze.md", markdown);
+  outputs.write(out / "metrics.csv", metrics_csv(rows));
+  outputs.write(out / "sources.csv", source_distance_csv(distances));
+  outputs.write(out / "curves.csv", curves_csv({36.0, 70.0, 80.0}));
+  outputs.write(out / "connect.csv", connect_csv());
+  outputs.write(out / "near_connect.csv", near_connect_csv({36.0, 70.0, 80.0, 150.0}));
   const nlohmann::json summary = {
       {"paper_claims", claims_json(claims)},
       {"error_budget", budget_json(rows, kBudgets, kBudgetNs)},
       {"models", model_summary_json(rows, o.n_max)},
       {"n_max", o.n_max},
       {"files", {"analyze.md", "metrics.csv", "sources.csv", "curves.csv", "connect.csv", "near_connect.csv"}}};
-  write_file_atomically(out / "analyze.json", summary.dump(2) + "\n");
-  if (!o.json_path.empty()) write_file_atomically(o.json_path, summary.dump(2) + "\n");
+  outputs.write(out / "analyze.json", summary.dump(2) + "\n");
+  if (!o.json_path.empty()) outputs.write(o.json_path, summary.dump(2) + "\n");
+  outputs.commit();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   progress(fmt::format("done in {:.1f} s", secs));
   return kExitOk;

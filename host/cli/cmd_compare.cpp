@@ -62,6 +62,7 @@ int run(const CompareCliOptions& o) {
   // Named by scene, so several scenes can share one output folder (the main job renders Teapot and Robot there).
   const std::string metrics_file = fmt::format("{}_metrics", scene.name);
   StagedOutputs outputs;
+  outputs.protect_inputs(scene.input_files);
   outputs.stage(dir / (metrics_file + ".json"));
   if (!c.json_path.empty()) outputs.stage(c.json_path);
   options.shading.shininess = render::shininess_override(c);
@@ -94,10 +95,10 @@ int run(const CompareCliOptions& o) {
   }
 
   for (const render::CompareRun& r : report.runs) {
-    render::write_image_to(outputs.stage(dir / r.image_file), render::ImageFormat::png, r.image);
-    if (r.heatmap) render::write_png_to(outputs.stage(dir / r.heatmap_file), *r.heatmap);
+    outputs.write(dir / r.image_file, render::encode_image(render::ImageFormat::png, r.image));
+    if (r.heatmap) outputs.write(dir / r.heatmap_file, render::encode_png(*r.heatmap));
   }
-  render::write_png_to(outputs.stage(dir / report.contact_sheet_file), report.contact_sheet);
+  outputs.write(dir / report.contact_sheet_file, render::encode_png(report.contact_sheet));
   const std::string table = render::compare_table(report);
   std::fputs(table.c_str(), stdout);
   const std::size_t messages = session.vulkan.validation_messages();
@@ -105,9 +106,9 @@ int run(const CompareCliOptions& o) {
   j["validation"] = c.validation;
   j["validation_messages"] = messages;
   j["total_ms"] = ms_since(total_start);
-  outputs.write_text(dir / (metrics_file + ".json"), j.dump(2) + "\n");
-  outputs.write_text(dir / (metrics_file + ".md"), table);
-  if (!c.json_path.empty()) outputs.write_text(c.json_path, j.dump(2) + "\n");
+  outputs.write(dir / (metrics_file + ".json"), j.dump(2) + "\n");
+  outputs.write(dir / (metrics_file + ".md"), table);
+  if (!c.json_path.empty()) outputs.write(c.json_path, j.dump(2) + "\n");
   outputs.commit();
   std::fprintf(stderr, "fcomb compare: wrote %zu images, %zu heatmaps, %s and %s.json to %s (%.0f ms)\n",
                report.runs.size(), report.runs.size() - 1, report.contact_sheet_file.c_str(), metrics_file.c_str(),

@@ -71,10 +71,10 @@ int run(ExportBrdfOptions o) {
   for (Model m : models) {
     files.emplace_back(std::filesystem::path(o.out) / brdf::file_name(m, o.brdf.source), brdf::file_text(m, o.brdf));
   }
-  for (const auto& [path, text] : files) {
-    write_file_atomically(path, text);
-    fmt::print("{}\n", path.string());
-  }
+  StagedOutputs outputs;  // the set appears whole or not at all
+  for (const auto& [path, text] : files) outputs.write(path, text);
+  outputs.commit();
+  for (const auto& [path, text] : files) fmt::print("{}\n", path.string());
   return kExitOk;
 }
 

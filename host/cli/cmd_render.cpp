@@ -44,11 +44,13 @@ int run(const RenderCliOptions& o) {
   const render::FrameOptions frame_options = render::frame_options(c);
   // The image and the --json appear together or not at all; staged now, an unwritable one fails before the work.
   StagedOutputs outputs;
-  const std::filesystem::path image_tmp = outputs.stage(o.out);
+  outputs.protect_input(c.scene);
+  outputs.stage(o.out);
   if (!c.json_path.empty()) outputs.stage(c.json_path);
 
   auto t = Clock::now();
   const render::Scene scene = render::load_scene(c.scene);
+  outputs.protect_inputs(scene.input_files);
   const double load_ms = ms_since(t);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "fcomb render: warning: %s\n", w.c_str());
 
@@ -94,7 +96,7 @@ int run(const RenderCliOptions& o) {
     return kExitCheckFailed;
   }
   t = Clock::now();
-  render::write_image_to(image_tmp, render::image_format_for(o.out), result.image);
+  outputs.write(o.out, render::encode_image(render::image_format_for(o.out), result.image));
   const double write_ms = ms_since(t);
   const std::size_t messages = session.vulkan.validation_messages();
 
@@ -120,7 +122,7 @@ int run(const RenderCliOptions& o) {
         {"total", ms_since(total_start)}};
     j["validation"] = c.validation;
     j["validation_messages"] = messages;
-    outputs.write_text(c.json_path, j.dump(2) + "\n");
+    outputs.write(c.json_path, j.dump(2) + "\n");
   }
   outputs.commit();
   std::fprintf(stderr, "fcomb render: %s -> %s (%ux%u, %ux MSAA, %zu pipeline%s, %.1f ms render)\n", c.scene.c_str(),

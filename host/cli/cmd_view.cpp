@@ -74,6 +74,7 @@ int run(const ViewCliOptions& o) {
 
   // The screenshot and the --json appear together or not at all; staged now, an unwritable one fails first.
   StagedOutputs outputs;
+  outputs.protect_inputs(scene.input_files);
   if (!o.screenshot.empty()) outputs.stage(o.screenshot);
   if (!c.json_path.empty()) outputs.stage(c.json_path);
 
@@ -92,7 +93,7 @@ int run(const ViewCliOptions& o) {
 
   if (!o.screenshot.empty()) {
     if (!result.last_presented) throw render::InputError("--screenshot: no frame was presented");
-    render::write_png_to(outputs.stage(o.screenshot), *result.last_presented);
+    outputs.write(o.screenshot, render::encode_png(*result.last_presented));
   }
   const std::size_t messages = session.vulkan.validation_messages();
   if (!c.json_path.empty()) {
@@ -111,7 +112,7 @@ int run(const ViewCliOptions& o) {
     j["screenshot"] = o.screenshot;
     j["validation"] = c.validation;
     j["validation_messages"] = messages;
-    outputs.write_text(c.json_path, j.dump(2) + "\n");
+    outputs.write(c.json_path, j.dump(2) + "\n");
   }
   outputs.commit();
   std::fprintf(stderr,

@@ -1,6 +1,9 @@
 #include "cli/exit_codes.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <new>
 #include <stdexcept>
 
 #include "cli/output_files.hpp"
@@ -38,6 +41,10 @@ int exit_code_for(std::exception_ptr error) {
     return bad_input(e);
   } catch (const view::WindowError& e) {
     return bad_input(e);
+  } catch (const std::bad_alloc&) {
+    // A request larger than the host can hold: the input asked too much, one line and no partial output.
+    std::fprintf(stderr, "fcomb: error: not enough host memory for this request\n");
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fcomb: internal error: %s\n", e.what());
     return kExitCheckFailed;
@@ -48,11 +55,19 @@ int exit_code_for(std::exception_ptr error) {
 }
 
 int run_guarded(const std::function<int()>& body) {
+  int rc = kExitOk;
   try {
-    return body();
+    rc = body();
   } catch (...) {
-    return exit_code_for(std::current_exception());
+    rc = exit_code_for(std::current_exception());
   }
+  // Results printed to stdout (coeffs, the tables) are outputs too: a full disk or closed pipe must not pass.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    const int err = errno;
+    std::fprintf(stderr, "fcomb: error: cannot write to standard output: %s\n", std::strerror(err));
+    return rc == kExitOk ? kExitBadInput : rc;
+  }
+  return rc;
 }
 
 }  // namespace fcomb::cli

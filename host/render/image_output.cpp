@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <string>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
@@ -16,18 +18,33 @@ OIIO::ImageSpec png_spec(const Rgb8Image& image) {
   return spec;
 }
 
-// Encodes `pixels` (type, channels) into `file` by format name, not file name: a staged temporary's extension
-// would not tell OpenImageIO the format. A failed write removes what it began.
-void encode(const std::filesystem::path& file, const char* format, const OIIO::ImageSpec& spec, const void* pixels) {
+// Encodes `pixels` (type, channels) in memory by format name, so that the bytes reach the disk through one
+// checked write (cli::StagedOutputs, or write_checked below): OpenImageIO's file writers do not report every
+// failed write (a full disk left a truncated PNG behind an exit 0).
+std::string encode(const char* format, const OIIO::ImageSpec& spec, const void* pixels) {
   auto out = OIIO::ImageOutput::create(format);
   if (!out) throw ImageWriteError(fmt::format("OpenImageIO has no {} writer: {}", format, OIIO::geterror()));
-  const bool ok = out->open(file.string(), spec) && out->write_image(spec.format, pixels) && out->close();
+  if (!out->supports("ioproxy"))
+    throw ImageWriteError(fmt::format("OpenImageIO's {} writer cannot write to memory", format));
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput proxy(bytes);
+  const bool ok = out->set_ioproxy(&proxy) && out->open("memory." + std::string(format), spec) &&
+                  out->write_image(spec.format, pixels) && out->close();
   if (!ok) {
     const std::string why = out->geterror();
-    out.reset();
+    throw ImageWriteError(fmt::format("cannot encode {}: {}", format, why.empty() ? "encoder failed" : why));
+  }
+  return std::string(bytes.begin(), bytes.end());
+}
+
+void write_checked(const std::filesystem::path& file, const std::string& bytes) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) {
     std::error_code ec;
     std::filesystem::remove(file, ec);
-    throw ImageWriteError(fmt::format("cannot write {}: {}", file.string(), why.empty() ? "write failed" : why));
+    throw ImageWriteError(fmt::format("cannot write {}", file.string()));
   }
 }
 
@@ -50,19 +67,13 @@ Rgb8Image to_srgb8(const FloatImage& image) {
   return out;
 }
 
-void write_png_to(const std::filesystem::path& file, const Rgb8Image& image) {
-  encode(file, "png", png_spec(image), image.rgb.data());
-}
+std::string encode_png(const Rgb8Image& image) { return encode("png", png_spec(image), image.rgb.data()); }
 
-void write_image_to(const std::filesystem::path& file, ImageFormat format, const FloatImage& image) {
+std::string encode_image(ImageFormat format, const FloatImage& image) {
   if (const std::size_t bad = image.non_finite_count(); bad > 0) {
-    throw std::runtime_error(
-        fmt::format("refusing to write {}: {} non-finite values in the render", file.string(), bad));
+    throw std::runtime_error(fmt::format("refusing to write the image: {} non-finite values in the render", bad));
   }
-  if (format == ImageFormat::png) {
-    write_png_to(file, to_srgb8(image));
-    return;
-  }
+  if (format == ImageFormat::png) return encode_png(to_srgb8(image));
   std::vector<float> rgb(std::size_t{image.width} * image.height * 3);
   for (std::size_t i = 0; i < rgb.size() / 3; ++i) {
     for (std::size_t c = 0; c < 3; ++c) rgb[i * 3 + c] = image.rgba[i * 4 + c];
@@ -73,7 +84,13 @@ void write_image_to(const std::filesystem::path& file, ImageFormat format, const
   // OpenImageIO stamps EXR files with the current time unless DateTime is set; empty suppresses it, so the same
   // render gives the same bytes (tested).
   spec.attribute("DateTime", "");
-  encode(file, "openexr", spec, rgb.data());
+  return encode("openexr", spec, rgb.data());
+}
+
+void write_png_to(const std::filesystem::path& file, const Rgb8Image& image) { write_checked(file, encode_png(image)); }
+
+void write_image_to(const std::filesystem::path& file, ImageFormat format, const FloatImage& image) {
+  write_checked(file, encode_image(format, image));
 }
 
 }  // namespace fcomb::render

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 
 #include "render/float_image.hpp"
 #include "render/srgb.hpp"
@@ -38,5 +39,9 @@ struct Rgb8Image {
 };
 Rgb8Image to_srgb8(const FloatImage& image);
 void write_png_to(const std::filesystem::path& file, const Rgb8Image& image);  // straight to file, as write_image_to
+// The file's bytes, encoded in memory (for cli::StagedOutputs, which writes and checks them). encode_image refuses
+// NaN or infinity.
+std::string encode_png(const Rgb8Image& image);
+std::string encode_image(ImageFormat format, const FloatImage& image);
 
 }  // namespace fcomb::render

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -84,6 +85,7 @@ struct Scene {
   std::optional<Camera> camera;       // the first perspective camera node in traversal order
   Bounds bounds;                      // world space, over every instance
   std::vector<std::string> warnings;  // recoverable oddities (regenerated normals, skipped degenerate nodes)
+  std::vector<std::filesystem::path> input_files;  // the files it was read from (canonical): no output may replace one
 };
 
 }  // namespace fcomb::render

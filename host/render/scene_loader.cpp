@@ -55,8 +55,9 @@ bool is_binary_gltf(const std::filesystem::path& path) {
 // "../../etc/passwd", an absolute path, a link out of the folder or a device file is refused. The scene file itself
 // is always allowed. tinygltf also looks relative to the working directory; the same rule applies there.
 struct FolderJail {
-  std::filesystem::path root;   // canonical folder of the scene
-  std::filesystem::path scene;  // canonical scene file
+  std::filesystem::path root;                 // canonical folder of the scene
+  std::filesystem::path scene;                // canonical scene file
+  std::vector<std::filesystem::path> read{};  // every file tinygltf read (the run's inputs: no output may replace one)
 };
 
 bool file_exists_any(const std::string& path, void*) {
@@ -65,7 +66,7 @@ bool file_exists_any(const std::string& path, void*) {
 }
 
 bool read_inside(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
-  const auto& jail = *static_cast<const FolderJail*>(user);
+  auto& jail = *static_cast<FolderJail*>(user);
   std::error_code ec;
   const std::filesystem::path real = std::filesystem::weakly_canonical(path, ec);
   if (ec) {
@@ -83,10 +84,11 @@ bool read_inside(std::vector<unsigned char>* out, std::string* err, const std::s
       return false;
     }
   }
+  jail.read.push_back(real);
   return tinygltf::ReadWholeFile(out, err, path, nullptr);
 }
 
-tinygltf::Model parse_file(const std::filesystem::path& path) {
+tinygltf::Model parse_file(const std::filesystem::path& path, std::vector<std::filesystem::path>& files_read) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError(fmt::format("cannot read scene {}: {}", path.string(),
@@ -108,6 +110,8 @@ tinygltf::Model parse_file(const std::filesystem::path& path) {
     throw InputError(fmt::format("malformed glTF {}: {}", path.string(),
                                  one_line(err.empty() ? "tinygltf could not parse it" : err)));
   }
+  files_read = jail.read;
+  files_read.push_back(jail.scene);
   return model;
 }
 
@@ -422,9 +426,11 @@ std::vector<int> root_nodes(const tinygltf::Model& model) {
 }  // namespace
 
 Scene load_scene(const std::filesystem::path& path) {
-  const tinygltf::Model model = parse_file(path);
+  std::vector<std::filesystem::path> files_read;
+  const tinygltf::Model model = parse_file(path, files_read);
   Scene scene;
   scene.name = path.stem().string();
+  scene.input_files = std::move(files_read);
   try {
     Builder builder(model, scene);
     std::set<int> ancestors;
