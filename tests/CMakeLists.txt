@@ -40,6 +40,14 @@ add_subdirectory(glsl)
 # `fcomb conform` end to end on lavapipe with validation: the command users run on their own driver.
 add_test(NAME conform_cli COMMAND fcomb conform --validation --json ${CMAKE_CURRENT_BINARY_DIR}/conform.json)
 set_tests_properties(conform_cli PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600)
+# The usual way to force validation on, through the loader: its "forced enabled" notice is reported as a loader
+# notice, not counted as a validation message (which would fail every run).
+add_test(NAME conform_cli_loader_forced_validation
+         COMMAND bash -c [=[out=$("$0" conform --validation --variant f_kv --variant f_comb --cosines 256 --shininess 8 2>&1)
+                         rc=$?; echo "$out" | tail -3
+                         echo "$out" | grep -q "loader notice.*forced enabled" && [ $rc -eq 0 ]]=] $<TARGET_FILE:fcomb>)
+set_tests_properties(conform_cli_loader_forced_validation PROPERTIES
+                     ENVIRONMENT "${FCOMB_VK_TEST_ENV};VK_LOADER_LAYERS_ENABLE=*validation" LABELS vulkan TIMEOUT 300)
 
 # The benchmark and the report end to end, tiny: they run, their outputs are well formed. No timing is asserted.
 add_test(NAME bench_cli_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_report_smoke.sh $<TARGET_FILE:fcomb>

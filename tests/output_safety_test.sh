@@ -16,6 +16,10 @@ exit_is() {  # exit_is CODE COMMAND...: runs it, true when it exits CODE with a 
   [ "$got" -eq "$want" ] || { echo "exit $got, want $want"; cat "$tmp/err"; return 1; }
   [ "$want" -ne 2 ] || [ "$(wc -l <"$tmp/err")" -eq 1 ] || { echo "not one line:"; cat "$tmp/err"; return 1; }
 }
+one_line_escaped() {  # the message quotes the bad bytes as \xNN: valid UTF-8, one line
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  [ $? -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q 'xFF' "$tmp/err" && iconv -f UTF-8 -t UTF-8 "$tmp/err" >/dev/null
+}
 no_temporaries() { ! find "$1" -name '.fcomb-*' | grep -q .; }
 
 cp "$assets/sphere.gltf" "$assets/sphere.bin" "$tmp/"
@@ -63,5 +67,10 @@ kill -TERM "$pid"
 wait "$pid"
 check "SIGTERM ends the run by the signal" test $? -eq 143
 check "SIGTERM leaves no temporaries" no_temporaries "$tmp"
+check "invalid UTF-8 in a message is escaped" one_line_escaped "$fcomb" render "$tmp/$(printf 'bad\xff\nname').gltf" --out "$tmp/u.png"
+mkdir "$tmp/costs_folder"
+check "--costs naming a folder is exit 2" exit_is 2 "$fcomb" "${render[@]}" --out "$tmp/c.png" --max-error 0.01 --costs "$tmp/costs_folder"
+mkfifo "$tmp/costs_fifo"
+check "--costs naming a FIFO is exit 2, not a hang" exit_is 2 timeout 20 "$fcomb" "${render[@]}" --out "$tmp/c.png" --max-error 0.01 --costs "$tmp/costs_fifo"
 check "no temporaries after everything" no_temporaries "$tmp"
 finish output_safety

@@ -31,6 +31,11 @@ std::vector<ModelCost> default_model_costs() {
 }
 
 std::vector<ModelCost> model_costs_from_bench(const std::filesystem::path& path) {
+  std::error_code ec;
+  // A folder reads as an empty stream and a FIFO may never end: only a regular file is a benchmark result.
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw DomainError(fmt::format("--costs {}: not a regular file", path.string()));
+  }
   std::ifstream in(path);
   if (!in) throw DomainError(fmt::format("cannot read costs from {}", path.string()));
   nlohmann::json j;

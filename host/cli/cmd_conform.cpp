@@ -55,6 +55,7 @@ int run(const ConformCliOptions& o) {
   auto j = conform::to_json(report);
   j["validation"] = o.validation;
   j["validation_messages"] = messages;
+  j["loader_notices"] = session.loader_notices();
   if (!o.json_path.empty()) write_file_atomically(o.json_path, j.dump(2) + "\n");
   const bool ok = report.passed() && messages == 0;
   std::printf("\nconformance: %s\n", ok ? "PASS" : "FAIL");

@@ -5,6 +5,10 @@
 #include <cstring>
 #include <new>
 #include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include <fmt/format.h>
 
 #include "cli/output_files.hpp"
 #include "cli/vulkan_session.hpp"
@@ -18,11 +22,32 @@ namespace fcomb::cli {
 namespace {
 
 int bad_input(const std::exception& e) {
-  std::fprintf(stderr, "fcomb: error: %s\n", e.what());
+  std::fprintf(stderr, "fcomb: error: %s\n", printable(e.what()).c_str());
   return kExitBadInput;
 }
 
 }  // namespace
+
+// Messages quote the input (paths, names from a scene): bytes that are not valid UTF-8, and control characters
+// (a newline would break the one-line promise), are written as \xNN so the terminal shows what the file holds.
+std::string printable(std::string_view s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    const std::size_t len = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3 : (b >> 3) == 0x1E ? 4 : 0;
+    bool ok = len > 0 && i + len <= s.size() && !(len == 1 && (b < 0x20 || b == 0x7F));
+    for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) >> 6) == 0x2;
+    if (ok && len == 2) ok = b >= 0xC2;  // no overlong two-byte forms
+    if (ok) {
+      out.append(s.substr(i, len));
+      i += len;
+    } else {
+      out += fmt::format("\\x{:02X}", b);
+      ++i;
+    }
+  }
+  return out;
+}
 
 int exit_code_for(std::exception_ptr error) {
   try {
@@ -46,7 +71,7 @@ int exit_code_for(std::exception_ptr error) {
     std::fprintf(stderr, "fcomb: error: not enough host memory for this request\n");
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "fcomb: internal error: %s\n", e.what());
+    std::fprintf(stderr, "fcomb: internal error: %s\n", printable(e.what()).c_str());
     return kExitCheckFailed;
   } catch (...) {
     std::fprintf(stderr, "fcomb: internal error: an exception that is not a std::exception\n");

@@ -3,6 +3,8 @@
 
 #include <exception>
 #include <functional>
+#include <string>
+#include <string_view>
 
 namespace fcomb::cli {
 
@@ -18,6 +20,9 @@ inline constexpr int kExitBadInput = 2;     // bad usage, bad numbers, unreadabl
 // Which Vulkan failures are bad input is decided where they are thrown (open_session, the vk layer's
 // UnsupportedError), not from a VkResult here.
 int exit_code_for(std::exception_ptr error);
+// `s` with every byte that is not part of valid UTF-8, and every control character, written as \xNN: messages
+// quote the input, and a raw byte or newline from a file name or scene would garble the one-line error.
+std::string printable(std::string_view s);
 
 // Runs a subcommand's body; what it throws goes through exit_code_for.
 int run_guarded(const std::function<int()>& body);

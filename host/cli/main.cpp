@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "fcomb: error: %s (see fcomb --help)\n", e.what());
+    std::fprintf(stderr, "fcomb: error: %s (see fcomb --help)\n", printable(e.what()).c_str());
     return kExitBadInput;
   }
   for (auto& [sub, run] : commands) {

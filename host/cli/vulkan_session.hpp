@@ -21,6 +21,7 @@ struct VulkanSession {
   std::unique_ptr<vk::Device> device;
   // Validation messages counted so far (0 when validation is off).
   std::size_t validation_messages() const { return instance->message_count(); }
+  std::size_t loader_notices() const { return instance->loader_notice_count(); }  // reported, never a failure
 };
 
 // The instance, with "no Vulkan driver found" said in words when the loader finds none; DeviceSetupError on failure.

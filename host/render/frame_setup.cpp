@@ -9,8 +9,8 @@
 namespace fcomb::render {
 
 PreparedFrame prepare_frame(const Scene& scene, const FrameOptions& o) {
-  if (!(std::isfinite(o.ambient) && o.ambient >= 0.0)) {
-    throw InputError(fmt::format("--ambient must be finite and >= 0, not {}", o.ambient));
+  if (!(o.ambient >= 0.0 && o.ambient <= kMaxRadiance)) {
+    throw InputError(fmt::format("--ambient must be in [0, {:g}], not {}", kMaxRadiance, o.ambient));
   }
   PreparedFrame f;
   f.settings.view = make_view(scene, o.camera, o.width, o.height);

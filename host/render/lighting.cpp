@@ -74,7 +74,17 @@ FrameLights make_lights(const Scene& scene, const View& view, const LightOverrid
     throw InputError(
         fmt::format("the scene has {} lights; at most {} are supported", out.lights.size(), gpu_layout::kMaxLights));
   }
-  for (const Light& l : out.lights) out.gpu.push_back(to_gpu(l));
+  for (const Light& l : out.lights) {
+    // Radiance reaches the shader as float and is multiplied by the specular scale (up to (n + 2) / 2 = 5001) and
+    // the colour: beyond kMaxRadiance a product could overflow to infinity, which would only show as a failed check
+    // after the render. Refused here, before any work.
+    const double peak = std::max({l.color.r, l.color.g, l.color.b}) * l.intensity;
+    if (!(peak <= kMaxRadiance)) {
+      throw InputError(fmt::format("light '{}' has radiance {:g} (colour x intensity{}); at most {:g} is supported",
+                                   l.name, peak, o.intensity ? " x --light-intensity" : "", kMaxRadiance));
+    }
+    out.gpu.push_back(to_gpu(l));
+  }
   return out;
 }
 

@@ -21,6 +21,9 @@ struct LightOverrides {
 
 // pi: a white Lambert surface facing the light has radiance 1 (shade.frag divides both terms by pi).
 inline constexpr double kDefaultLightIntensity = 3.14159265358979323846;
+// The largest radiance (a light's colour x intensity, or --ambient) the renderer takes: float32 keeps every
+// product with the specular scale ((n + 2) / 2 <= 5001), the colour and the cosines finite far beyond it.
+inline constexpr double kMaxRadiance = 1e9;
 
 struct FrameLights {
   std::string origin;         // "file", "command line", "default key light"

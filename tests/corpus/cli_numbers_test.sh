@@ -99,6 +99,12 @@ expect 2 "intensity" "render --light-intensity inf" -- "${r[@]}" "${small[@]}" -
 expect 2 "ambient" "render --ambient nan" -- "${r[@]}" "${small[@]}" --ambient nan
 expect 2 "ambient" "render --ambient -0.5" -- "${r[@]}" "${small[@]}" --ambient -0.5
 expect 2 "ambient" "render --ambient inf" -- "${r[@]}" "${small[@]}" --ambient inf
+# Finite in double but not in float (or beyond what the shading products keep finite): bad input up front, not
+# a failed non-finite check after the render.
+expect 2 "ambient" "render --ambient 1e39" -- "${r[@]}" "${small[@]}" --ambient 1e39
+expect 2 "radiance" "render --light-intensity 1e39" -- "${r[@]}" "${small[@]}" --light-intensity 1e39
+expect 2 "radiance" "render --light-intensity 1e10" -- "${r[@]}" "${small[@]}" --light-intensity 1e10
+expect 0 "" "render --light-intensity 1e8" -- "${r[@]}" "${small[@]}" --light-intensity 1e8
 expect 2 "light-dir" "render --light-dir nan,0,1" -- "${r[@]}" "${small[@]}" --light-dir nan,0,1
 expect 2 "light-dir" "render --light-dir 1,2,3,4" -- "${r[@]}" "${small[@]}" --light-dir 1,2,3,4
 expect 2 "light-dir" "render --light-dir 1e999,0,0" -- "${r[@]}" "${small[@]}" --light-dir 1e999,0,0

@@ -30,10 +30,24 @@ const char* severity_name(VkDebugUtilsMessageSeverityFlagBitsEXT severity) {
   return "VERBOSE";
 }
 
+// The loader's own messages (type GENERAL, id "Loader Message") are notices about the set-up, such as "Layer ...
+// forced enabled due to env var" when VK_LOADER_LAYERS_ENABLE forces validation on: not findings of the
+// validation or synchronisation layers, so they must not fail a validated run.
+bool is_loader_notice(VkDebugUtilsMessageTypeFlagsEXT types, const char* id_name) {
+  const bool general_only =
+      (types & ~VkDebugUtilsMessageTypeFlagsEXT{VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT}) == 0;
+  return general_only && id_name != nullptr && std::strcmp(id_name, "Loader Message") == 0;
+}
+
 VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                          VkDebugUtilsMessageTypeFlagsEXT /*types*/,
+                                          VkDebugUtilsMessageTypeFlagsEXT types,
                                           const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
-  static_cast<MessageLog*>(user)->record(severity, data->pMessageIdName, data->pMessage);
+  auto* log = static_cast<MessageLog*>(user);
+  if (is_loader_notice(types, data->pMessageIdName)) {
+    log->record_notice(data->pMessage);
+  } else {
+    log->record(severity, data->pMessageIdName, data->pMessage);
+  }
   // VK_TRUE would make the layer skip the offending call, changing behaviour between validated and
   // unvalidated runs; the spec reserves it for layer development.
   return VK_FALSE;
@@ -103,6 +117,17 @@ void MessageLog::record(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const c
   if (print) {
     std::fprintf(stderr, "[vulkan %s] %s\n", severity_name(severity), text ? text : "");
   }
+}
+
+void MessageLog::record_notice(const char* text) {
+  std::lock_guard lock(mutex_);
+  notices_.emplace_back(text ? text : "");
+  if (print) std::fprintf(stderr, "[vulkan loader notice] %s\n", text ? text : "");
+}
+
+std::vector<std::string> MessageLog::notices() const {
+  std::lock_guard lock(mutex_);
+  return notices_;
 }
 
 bool validation_layer_available() {

@@ -46,6 +46,10 @@ class MessageLog {
   void clear();
 
   void record(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* id_name, const char* text);
+  // The loader's notices (not counted above: they are not validation findings), e.g. a layer forced on by
+  // VK_LOADER_LAYERS_ENABLE.
+  void record_notice(const char* text);
+  std::vector<std::string> notices() const;
   bool print = true;
 
  private:
@@ -53,6 +57,7 @@ class MessageLog {
   std::size_t warnings_ = 0;
   std::size_t errors_ = 0;
   std::vector<ValidationMessage> messages_;
+  std::vector<std::string> notices_;
 };
 
 class Instance {
@@ -71,6 +76,7 @@ class Instance {
   MessageLog& log() noexcept { return *log_; }
   std::shared_ptr<MessageLog> shared_log() const noexcept { return log_; }
   std::size_t message_count() const { return log_->count(); }
+  std::size_t loader_notice_count() const { return log_->notices().size(); }
 
   std::vector<VkPhysicalDevice> physical_devices() const;
 
