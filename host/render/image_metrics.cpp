@@ -1,13 +1,23 @@
 #include "render/image_metrics.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <stdexcept>
+
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "render/oiio_view.hpp"
 
 namespace fcomb::render {
 namespace {
 
-double clamp01(float v) { return v > 0.0f ? std::min(double{v}, 1.0) : 0.0; }  // NaN -> 0
+// Channels 0..2 of `image`: alpha is left out of every measure.
+OIIO::ROI rgb_of(const FloatImage& image) {
+  return OIIO::ROI(0, static_cast<int>(image.width), 0, static_cast<int>(image.height), 0, 1, 0, 3);
+}
+
+// `image` clamped to [0, 1] (NaN -> 0) on RGB, the displayable values both metrics and heatmaps compare.
+OIIO::ImageBuf clamped(const FloatImage& image) {
+  return OIIO::ImageBufAlgo::clamp(oiio_read_view(image), 0.0f, 1.0f, false, rgb_of(image));
+}
 
 void require_same_size(const FloatImage& a, const FloatImage& b) {
   if (a.width != b.width || a.height != b.height) throw std::invalid_argument("images differ in size");
@@ -17,41 +27,24 @@ void require_same_size(const FloatImage& a, const FloatImage& b) {
 
 ImageMetrics compare_images(const FloatImage& a, const FloatImage& b) {
   require_same_size(a, b);
+  // ImageBufAlgo::compare over RGB: mean, RMS, PSNR (20 log10(1 / RMS), i.e. peak 1) and max over every pixel and
+  // channel; nfail counts the pixels with any channel over the threshold (its `error` flag only says nfail > 0).
+  const auto r = OIIO::ImageBufAlgo::compare(clamped(a), clamped(b), 1.0f / 255.0f, 1.0f / 255.0f, rgb_of(a));
   ImageMetrics m;
-  const std::size_t pixels = std::size_t{a.width} * a.height;
-  double sum = 0.0;
-  double sum2 = 0.0;
-  std::size_t over = 0;
-  for (std::size_t p = 0; p < pixels; ++p) {
-    double pixel_max = 0.0;
-    for (std::size_t c = 0; c < 3; ++c) {
-      const double d = std::abs(clamp01(a.rgba[p * 4 + c]) - clamp01(b.rgba[p * 4 + c]));
-      m.max_abs = std::max(m.max_abs, d);
-      pixel_max = std::max(pixel_max, d);
-      sum += d;
-      sum2 += d * d;
-    }
-    over += pixel_max > 1.0 / 255.0 ? 1 : 0;
-  }
-  const double n = static_cast<double>(pixels * 3);
-  m.mean_abs = sum / n;
-  const double mse = sum2 / n;
-  m.rmse = std::sqrt(mse);
-  if (mse > 0.0) m.psnr_db = 10.0 * std::log10(1.0 / mse);
-  m.pixels_over_1_255 = static_cast<double>(over) / static_cast<double>(pixels);
+  m.max_abs = r.maxerror;
+  m.mean_abs = r.meanerror;
+  m.rmse = r.rms_error;
+  if (r.rms_error > 0.0) m.psnr_db = r.PSNR;
+  m.pixels_over_1_255 = static_cast<double>(r.nfail) / (static_cast<double>(a.width) * a.height);
   return m;
 }
 
 std::vector<float> max_channel_difference(const FloatImage& a, const FloatImage& b) {
   require_same_size(a, b);
+  const OIIO::ImageBuf diff =
+      OIIO::ImageBufAlgo::maxchan(OIIO::ImageBufAlgo::absdiff(clamped(a), clamped(b), rgb_of(a)), rgb_of(a));
   std::vector<float> out(std::size_t{a.width} * a.height);
-  for (std::size_t p = 0; p < out.size(); ++p) {
-    double d = 0.0;
-    for (std::size_t c = 0; c < 3; ++c) {
-      d = std::max(d, std::abs(clamp01(a.rgba[p * 4 + c]) - clamp01(b.rgba[p * 4 + c])));
-    }
-    out[p] = static_cast<float>(d);
-  }
+  diff.get_pixels(diff.roi(), OIIO::TypeDesc::FLOAT, out.data());
   return out;
 }
 

@@ -30,6 +30,13 @@ TEST(ImageMetrics, KnownDifferences) {
   EXPECT_NEAR(m.pixels_over_1_255, 1.0 / 8.0, 1e-12);
   b.at(0, 0)[1] = 5.0f;  // clamped to 1 before differencing
   EXPECT_NEAR(compare_images(a, b).max_abs, 0.5, 1e-6);
+  b.at(0, 0)[1] = std::nanf("");  // NaN counts as 0
+  EXPECT_NEAR(compare_images(a, b).max_abs, 0.5, 1e-6);
+  const std::vector<float> d = max_channel_difference(a, b);
+  ASSERT_EQ(d.size(), 8u);
+  EXPECT_NEAR(d[0], 0.5f, 1e-7);
+  EXPECT_NEAR(d[1 * 4 + 1], 0.1f, 1e-6);
+  EXPECT_EQ(d[2], 0.0f);  // alpha only
   EXPECT_THROW(compare_images(a, FloatImage(3, 2)), std::invalid_argument);
 }
 
