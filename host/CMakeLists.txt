@@ -77,7 +77,7 @@ add_library(fcomb_render STATIC
   render/image_output.cpp
   render/frame_setup.cpp
   render/render_report.cpp
-  render/bitmap_font.cpp
+  render/text.cpp
   render/image_metrics.cpp
   render/heatmap.cpp
   render/contact_sheet.cpp
@@ -85,6 +85,10 @@ add_library(fcomb_render STATIC
   render/compare.cpp
 )
 target_include_directories(fcomb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The label font (render/text.hpp): one fixed path, Debian's fonts-dejavu-core (tools/setup.sh); nothing is bundled.
+set(FCOMB_LABEL_FONT /usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf CACHE FILEPATH
+    "TrueType font for image labels (contact sheets, heatmap legends, the viewer's overlay)")
+set_source_files_properties(render/text.cpp PROPERTIES COMPILE_DEFINITIONS "FCOMB_LABEL_FONT=\"${FCOMB_LABEL_FONT}\"")
 target_link_libraries(fcomb_render PUBLIC fcomb_models fcomb_analysis fcomb::vk fcomb_embedded_spirv glm::glm
                       nlohmann_json::nlohmann_json PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
 # The CLI11 options render and compare share, kept out of fcomb_render so the library has no CLI dependency.

@@ -17,6 +17,7 @@
 #include "render/input_error.hpp"
 #include "render/scene_loader.hpp"
 #include "render/shading_plan.hpp"
+#include "render/text.hpp"
 #include "view/overlay.hpp"
 #include "view/viewer.hpp"
 #include "view/window.hpp"
@@ -71,6 +72,7 @@ int run(const ViewCliOptions& o) {
   vo.scene_label = scene.name;
   (void)render::plan_shading(scene, vo.shading);  // bad n / source fail before a window opens
   (void)render::prepare_frame(scene, vo.frame);   // bad camera / light / ambient too
+  if (vo.overlay) (void)render::label_font();     // and a missing overlay font
 
   // The screenshot and the --json appear together or not at all; staged now, an unwritable one fails first.
   StagedOutputs outputs;

@@ -7,6 +7,7 @@
 
 #include "render/contact_sheet.hpp"
 #include "render/heatmap.hpp"
+#include "render/text.hpp"
 #include "render/render_report.hpp"
 
 namespace fcomb::render {
@@ -49,6 +50,7 @@ std::vector<CompareRun> plan_comparison(const Scene& scene, const CompareOptions
 CompareReport run_comparison(const vk::Device& device, VkSampleCountFlagBits samples, const Scene& scene,
                              std::vector<CompareRun> runs, const CompareOptions& options,
                              const CompareProgress& progress) {
+  (void)label_font();  // the labels' font: missing fails before anything is rendered
   CompareReport report;
   report.runs = std::move(runs);
   const PreparedFrame frame = prepare_frame(scene, options.frame);

@@ -2,32 +2,34 @@
 
 #include <algorithm>
 
-#include "render/bitmap_font.hpp"
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "render/oiio_view.hpp"
+#include "render/text.hpp"
 
 namespace fcomb::render {
 namespace {
 
 constexpr uint32_t kMaxTileWidth = 400;
 constexpr int kMargin = 8;
-constexpr int kTextScale = 2;
-constexpr int kLabelHeight = kGlyphHeight * kTextScale + 8;
+constexpr int kTextSize = 16;     // pixels per em
+constexpr int kLabelHeight = 22;  // the 5x7 bitmap font's row at scale 2 (14 + 8) this replaced: same layout
 const std::array<uint8_t, 3> kBackground{24, 24, 24};
 const std::array<uint8_t, 3> kText{235, 235, 235};
 
 void blit(Rgb8Image& dst, const Rgb8Image& src, int x0, int y0) {
-  for (uint32_t y = 0; y < src.height; ++y) {
-    for (uint32_t x = 0; x < src.width; ++x) {
-      const int dx = x0 + static_cast<int>(x), dy = y0 + static_cast<int>(y);
-      if (dx < 0 || dy < 0 || dx >= static_cast<int>(dst.width) || dy >= static_cast<int>(dst.height)) continue;
-      std::copy_n(src.at(x, y), 3, dst.at(static_cast<uint32_t>(dx), static_cast<uint32_t>(dy)));
-    }
-  }
+  OIIO::ImageBuf to = oiio_view(dst);
+  OIIO::ImageBufAlgo::paste(to, x0, y0, 0, 0, oiio_read_view(src));
 }
 
-// Shortens a label to the tile width (the font is fixed width).
+// Shortens a label to the tile width, ".." marking the cut.
 std::string fit(const std::string& text, int width) {
-  const auto max_chars = static_cast<std::size_t>(std::max((width + 1) / (kGlyphAdvance * kTextScale), 1));
-  return text.size() <= max_chars ? text : text.substr(0, max_chars > 2 ? max_chars - 2 : max_chars) + "..";
+  if (text_width(text, kTextSize) <= width) return text;
+  for (std::size_t n = text.size(); n-- > 1;) {
+    std::string cut = text.substr(0, n) + "..";
+    if (text_width(cut, kTextSize) <= width) return cut;
+  }
+  return text.substr(0, 1);
 }
 
 }  // namespace
@@ -87,26 +89,26 @@ Rgb8Image contact_sheet(const std::vector<SheetColumn>& columns, const std::stri
   for (const auto& h : heatmaps) heat_h = std::max(heat_h, h ? static_cast<int>(h->height) : 0);
   const int n = static_cast<int>(columns.size());
   const int title_h = kLabelHeight + kMargin;
-  const int sheet_w = std::max(kMargin + n * (tile_w + kMargin), text_width(title, kTextScale) + 2 * kMargin);
+  const int sheet_w = std::max(kMargin + n * (tile_w + kMargin), text_width(title, kTextSize) + 2 * kMargin);
   const int sheet_h =
       title_h + (kLabelHeight + render_h + kMargin) + (heat_h > 0 ? kLabelHeight + heat_h + kMargin : 0);
   Rgb8Image sheet{static_cast<uint32_t>(sheet_w), static_cast<uint32_t>(sheet_h),
                   std::vector<uint8_t>(std::size_t(sheet_w) * std::size_t(sheet_h) * 3)};
   fill_rect(sheet, 0, 0, sheet_w, sheet_h, kBackground);
-  draw_text(sheet, kMargin, kMargin, title, kTextScale, kText);
+  draw_text(sheet, kMargin, kMargin, title, kTextSize, kText);
   for (int i = 0; i < n; ++i) {
     const int x = kMargin + i * (tile_w + kMargin);
     int y = title_h;
-    draw_text(sheet, x, y + 2, fit(columns[static_cast<std::size_t>(i)].label, tile_w), kTextScale, kText);
+    draw_text(sheet, x, y + 2, fit(columns[static_cast<std::size_t>(i)].label, tile_w), kTextSize, kText);
     y += kLabelHeight;
     blit(sheet, renders[static_cast<std::size_t>(i)], x, y);
     y += render_h + kMargin;
     const auto& h = heatmaps[static_cast<std::size_t>(i)];
     if (h) {
-      draw_text(sheet, x, y + 2, fit(columns[static_cast<std::size_t>(i)].heatmap_label, tile_w), kTextScale, kText);
+      draw_text(sheet, x, y + 2, fit(columns[static_cast<std::size_t>(i)].heatmap_label, tile_w), kTextSize, kText);
       blit(sheet, *h, x, y + kLabelHeight);
     } else if (heat_h > 0) {
-      draw_text(sheet, x, y + 2, "reference", kTextScale, kText);
+      draw_text(sheet, x, y + 2, "reference", kTextSize, kText);
     }
   }
   return sheet;

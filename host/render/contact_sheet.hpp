@@ -1,6 +1,6 @@
 // The contact sheet of a comparison: one column per model, the render on top and its error heatmap (with legend)
-// below, each tile labelled with the built-in bitmap font. Tiles are box-filtered down so the sheet stays a
-// reasonable size (tile width <= 400 px).
+// below, each tile labelled (render/text.hpp) and placed with OpenImageIO's paste. Tiles are box-filtered down so the
+// sheet stays a reasonable size (tile width <= 400 px).
 #pragma once
 
 #include <optional>

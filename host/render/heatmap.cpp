@@ -3,36 +3,39 @@
 #include <algorithm>
 #include <cmath>
 
+#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
-#include "render/bitmap_font.hpp"
+#include "render/oiio_view.hpp"
+#include "render/srgb.hpp"
+#include "render/text.hpp"
 
 namespace fcomb::render {
 namespace {
 
-// Five stops sampled from matplotlib's inferno (sRGB).
-constexpr std::array<std::array<double, 3>, 5> kStops{
-    {{0.0, 0.0, 4.0}, {87.0, 16.0, 110.0}, {188.0, 55.0, 84.0}, {249.0, 142.0, 9.0}, {252.0, 255.0, 164.0}}};
+// Label text size (pixels per em) and line height; narrow heatmaps get the small size. The line heights are the
+// 5x7 bitmap font's (7 and 14 rows) this replaced, so the legend keeps its layout.
+int text_size_for(uint32_t width) { return width >= 480 ? 16 : 9; }
+int line_height_for(uint32_t width) { return width >= 480 ? 14 : 7; }
 
-int label_scale(uint32_t width) { return width >= 480 ? 2 : 1; }
+// t (one channel, row-major w x h) through inferno into `dst` at (x, y). OpenImageIO's knots are linear light;
+// they are encoded with srgb.hpp's exact curve rather than colorconvert, whose "sRGB" follows $OCIO when that is set
+// and rounds about 0.05% of values one code off the standard curve (see srgb.hpp): heatmap PNGs stay the same bytes
+// everywhere.
+void paste_inferno(OIIO::ImageBuf& dst, int x, int y, std::vector<float>& t, int w, int h) {
+  for (float& v : t) v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 1.0f;
+  const OIIO::ImageBuf src(OIIO::ImageSpec(w, h, 1, OIIO::TypeDesc::FLOAT), t.data());
+  const OIIO::ImageBuf linear = OIIO::ImageBufAlgo::color_map(src, 0, "inferno");
+  std::vector<float> rgb(t.size() * 3);
+  linear.get_pixels(linear.roi(), OIIO::TypeDesc::FLOAT, rgb.data());
+  Rgb8Image tile{static_cast<uint32_t>(w), static_cast<uint32_t>(h), std::vector<uint8_t>(rgb.size())};
+  std::transform(rgb.begin(), rgb.end(), tile.rgb.begin(), srgb_encode_8bit);
+  OIIO::ImageBufAlgo::paste(dst, x, y, 0, 0, oiio_read_view(tile));
+}
 
 }  // namespace
 
-std::array<uint8_t, 3> ramp_color(double t) {
-  t = std::isfinite(t) ? std::clamp(t, 0.0, 1.0) : 1.0;
-  const double x = t * static_cast<double>(kStops.size() - 1);
-  const std::size_t i = std::min(static_cast<std::size_t>(x), kStops.size() - 2);
-  const double f = x - static_cast<double>(i);
-  std::array<uint8_t, 3> out{};
-  for (std::size_t c = 0; c < 3; ++c) {
-    out[c] = static_cast<uint8_t>(std::lround(kStops[i][c] + f * (kStops[i + 1][c] - kStops[i][c])));
-  }
-  return out;
-}
-
-uint32_t legend_height(uint32_t width) {
-  return static_cast<uint32_t>(12 + 3 * kGlyphHeight * label_scale(width) + 16);
-}
+uint32_t legend_height(uint32_t width) { return static_cast<uint32_t>(12 + 3 * line_height_for(width) + 16); }
 
 std::string short_number(double v) {
   if (v == 0.0) return "0";
@@ -44,29 +47,32 @@ Rgb8Image heatmap(const std::vector<float>& values, uint32_t width, uint32_t hei
                   const std::string& caption) {
   const uint32_t legend = legend_height(width);
   Rgb8Image img{width, height + legend, std::vector<uint8_t>(std::size_t{width} * (height + legend) * 3, 0)};
-  for (uint32_t y = 0; y < height; ++y) {
-    for (uint32_t x = 0; x < width; ++x) {
-      const auto c = ramp_color(values[std::size_t{y} * width + x] / scale);
-      std::copy(c.begin(), c.end(), img.at(x, y));
-    }
-  }
-  const int s = label_scale(width);
+  OIIO::ImageBuf buf = oiio_view(img);
+  std::vector<float> t(values.size());
+  std::transform(values.begin(), values.end(), t.begin(),
+                 [scale](float v) { return static_cast<float>(static_cast<double>(v) / scale); });
+  paste_inferno(buf, 0, 0, t, static_cast<int>(width), static_cast<int>(height));
+
+  const int size = text_size_for(width);
+  const int line = line_height_for(width);
   const std::array<uint8_t, 3> white{235, 235, 235};
   fill_rect(img, 0, static_cast<int>(height), static_cast<int>(width), static_cast<int>(legend), {32, 32, 32});
   // Bar: 8 px margins, left-to-right ramp.
   const int bar_x = 8;
   const int bar_w = std::max(static_cast<int>(width) - 16, 2);
   const int bar_y = static_cast<int>(height) + 6;
-  const int bar_h = 8 + kGlyphHeight * s / 2;
-  for (int x = 0; x < bar_w; ++x) {
-    fill_rect(img, bar_x + x, bar_y, 1, bar_h, ramp_color(static_cast<double>(x) / (bar_w - 1)));
+  const int bar_h = 8 + line / 2;
+  std::vector<float> bar(static_cast<std::size_t>(bar_w) * static_cast<std::size_t>(bar_h));
+  for (std::size_t i = 0; i < bar.size(); ++i) {
+    bar[i] = static_cast<float>(static_cast<double>(i % static_cast<std::size_t>(bar_w)) / (bar_w - 1));
   }
+  paste_inferno(buf, bar_x, bar_y, bar, bar_w, bar_h);
   const int text_y = bar_y + bar_h + 4;
-  draw_text(img, bar_x, text_y, "0", s, white);
+  draw_text(img, bar_x, text_y, "0", size, white);
   const std::string top = ">=" + short_number(scale);
-  draw_text(img, bar_x + bar_w - text_width(top, s), text_y, top, s, white);
+  draw_text(img, bar_x + bar_w - text_width(top, size), text_y, top, size, white);
   // Caption on its own line: narrow heatmaps have no room beside the end labels.
-  draw_text(img, bar_x, text_y + (kGlyphHeight + 3) * s, caption, s, white);
+  draw_text(img, bar_x, text_y + line + 3 * line / 7, caption, size, white);
   return img;
 }
 

@@ -1,9 +1,9 @@
-// Error heatmaps: a per-pixel difference mapped through a perceptually ordered colour ramp (black - purple - red -
-// orange - pale yellow, inferno-like), with a legend strip below the image: the ramp as a bar, "0" at its left end,
-// the scale at its right end (differences at or above the scale saturate), and a caption.
+// Error heatmaps: a per-pixel difference mapped through matplotlib's inferno colour map (OpenImageIO's color_map,
+// which holds it as linear-light knots; encoded to 8-bit sRGB here), with a legend strip below the image: the map as
+// a bar, "0" at its left end, the scale at its right end (differences at or above the scale saturate), and a
+// caption.
 #pragma once
 
-#include <array>
 #include <string>
 #include <vector>
 
@@ -11,10 +11,7 @@
 
 namespace fcomb::render {
 
-// t in [0, 1] (clamped) to sRGB 8-bit.
-std::array<uint8_t, 3> ramp_color(double t);
-
-// `values` is width x height, row 0 on top; `scale` > 0 maps to the ramp's top.
+// `values` is width x height, row 0 on top; `scale` > 0 maps to the map's top. Non-finite values saturate.
 Rgb8Image heatmap(const std::vector<float>& values, uint32_t width, uint32_t height, double scale,
                   const std::string& caption);
 

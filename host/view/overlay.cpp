@@ -2,22 +2,20 @@
 
 #include <algorithm>
 
-#include "render/bitmap_font.hpp"
+#include "render/text.hpp"
 
 namespace fcomb::view {
-
-static_assert(render::kGlyphHeight == 7, "kOverlayBandHeight assumes the 5x7 font");
 
 void draw_overlay(render::Rgb8Image& image, const std::vector<std::string>& lines) {
   const std::size_t count = std::min<std::size_t>(lines.size(), kOverlayLines);
   int width = 0;
-  for (std::size_t i = 0; i < count; ++i) width = std::max(width, render::text_width(lines[i], kOverlayScale));
-  const int line_height = render::kGlyphHeight * kOverlayScale + kOverlayPadding;
+  for (std::size_t i = 0; i < count; ++i) width = std::max(width, render::text_width(lines[i], kOverlayTextSize));
+  const int line_height = kOverlayLineHeight + kOverlayPadding;
   render::fill_rect(image, 0, 0, width + 2 * kOverlayPadding, kOverlayPadding + static_cast<int>(count) * line_height,
                     {0, 0, 0});
   for (std::size_t i = 0; i < count; ++i) {
     render::draw_text(image, kOverlayPadding, kOverlayPadding + static_cast<int>(i) * line_height, lines[i],
-                      kOverlayScale, {255, 255, 255});
+                      kOverlayTextSize, {255, 255, 255}, 0, kOverlayBandHeight);
   }
 }
 

@@ -1,14 +1,15 @@
-// The comparison tools without Vulkan: metrics on known images, the sRGB encoding, the colour ramp, the bitmap font
+// The comparison tools without Vulkan: metrics on known images, the sRGB encoding, the colour map, the label text
 // and the contact sheet layout.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "render/bitmap_font.hpp"
 #include "render/contact_sheet.hpp"
 #include "render/heatmap.hpp"
 #include "render/image_metrics.hpp"
+#include "render/input_error.hpp"
 #include "render/srgb.hpp"
+#include "render/text.hpp"
 
 namespace fcomb::render::test {
 namespace {
@@ -50,40 +51,72 @@ TEST(Srgb, EncodesTheStandardCurve) {
   for (double x : {0.001, 0.01, 0.2, 0.7}) EXPECT_NEAR(srgb_decode(srgb_encode(x)), x, 1e-12);
 }
 
-TEST(Heatmap, RampAndLegend) {
-  EXPECT_EQ(ramp_color(0.0), (std::array<uint8_t, 3>{0, 0, 4}));
-  EXPECT_EQ(ramp_color(1.0), (std::array<uint8_t, 3>{252, 255, 164}));
-  EXPECT_EQ(ramp_color(7.0), ramp_color(1.0));
-  // Luminance rises monotonically along the ramp.
+std::array<uint8_t, 3> pixel(const Rgb8Image& img, uint32_t x, uint32_t y) {
+  return {img.at(x, y)[0], img.at(x, y)[1], img.at(x, y)[2]};
+}
+
+TEST(Heatmap, InfernoAndLegend) {
+  // Columns 0, 1/4, 1/2, 3/4, 1 of the scale (and above: saturates), rows alike.
+  const uint32_t w = 64, h = 32;
+  std::vector<float> values(w * h);
+  for (uint32_t y = 0; y < h; ++y) {
+    for (uint32_t x = 0; x < w; ++x) values[y * w + x] = static_cast<float>(std::min(x / 10, 5u)) * 0.025f;
+  }
+  const Rgb8Image img = heatmap(values, w, h, 0.1, "|a - b|");
+  EXPECT_EQ(img.width, w);
+  EXPECT_EQ(img.height, h + legend_height(w));
+  // matplotlib's inferno at 0, 1/4, 1/2, 3/4 and 1 (sRGB), within one code.
+  const std::array<std::array<int, 3>, 5> inferno{
+      {{0, 0, 4}, {87, 16, 110}, {188, 55, 84}, {249, 142, 9}, {252, 255, 164}}};
+  for (uint32_t i = 0; i < 5; ++i) {
+    const auto c = pixel(img, i * 10 + 5, 10);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], inferno[i][k], 1) << "stop " << i << " channel " << k;
+  }
+  EXPECT_EQ(pixel(img, 0, 0), (std::array<uint8_t, 3>{0, 0, 4}));
+  EXPECT_EQ(pixel(img, 63, 31), (std::array<uint8_t, 3>{252, 255, 164}));  // 0.125 >= scale saturates
+  // The legend bar (8 px margins, 6 rows below the image) runs 0 to 1 with rising luminance.
+  const uint32_t bar_y = h + 8;
+  EXPECT_EQ(pixel(img, 8, bar_y), (std::array<uint8_t, 3>{0, 0, 4}));
+  EXPECT_EQ(pixel(img, w - 9, bar_y), (std::array<uint8_t, 3>{252, 255, 164}));
   double last = -1.0;
-  for (int i = 0; i <= 100; ++i) {
-    const auto c = ramp_color(i / 100.0);
+  for (uint32_t x = 8; x < w - 8; ++x) {
+    const auto c = pixel(img, x, bar_y);
     const double y = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
     EXPECT_GE(y, last - 1e-9);
     last = y;
   }
-  const std::vector<float> values(64 * 32, 0.05f);
-  const Rgb8Image h = heatmap(values, 64, 32, 0.1, "|a - b|");
-  EXPECT_EQ(h.width, 64u);
-  EXPECT_EQ(h.height, 32u + legend_height(64));
-  const auto mid = ramp_color(0.5);
-  EXPECT_EQ(h.at(10, 10)[0], mid[0]);
+  EXPECT_EQ(pixel(img, 2, bar_y), (std::array<uint8_t, 3>{32, 32, 32}));  // legend background
   EXPECT_EQ(short_number(0.0419812), "0.042");
   EXPECT_EQ(short_number(1.5e-5), "1.5e-05");
 }
 
-TEST(BitmapFont, DrawsKnownGlyphs) {
-  EXPECT_EQ(glyph('A'), glyph('a'));
-  EXPECT_NE(glyph('a'), glyph('?'));
-  EXPECT_EQ(glyph('~'), glyph('?'));  // unknown characters draw as '?'
-  EXPECT_EQ(text_width("f_comb", 2), (6 * 6 - 1) * 2);
-  Rgb8Image img{20, 10, std::vector<uint8_t>(20 * 10 * 3, 0)};
-  draw_text(img, 0, 0, "1", 1, {255, 255, 255});
-  // '1': row 0 is 00100, row 6 is 01110.
-  EXPECT_EQ(img.at(2, 0)[0], 255);
-  EXPECT_EQ(img.at(0, 0)[0], 0);
-  EXPECT_EQ(img.at(1, 6)[0], 255);
-  draw_text(img, 18, 8, "mmm", 3, {255, 0, 0});  // clipped, must not crash
+TEST(LabelText, DrawsWithTheDebianFont) {
+  EXPECT_NO_THROW(label_font());
+  EXPECT_THROW(require_font("/nonexistent/font.ttf"), InputError);
+  EXPECT_EQ(text_width("", 16), 0);
+  EXPECT_GT(text_width("f_comb", 16), text_width("f_c", 16));
+  EXPECT_GT(text_width("f_comb", 16), text_width("f_comb", 9));
+  Rgb8Image img{40, 30, std::vector<uint8_t>(40 * 30 * 3, 0)};
+  draw_text(img, 2, 4, "1", 16, {255, 255, 255});
+  int lit = 0, outside = 0;
+  for (uint32_t y = 0; y < img.height; ++y) {
+    for (uint32_t x = 0; x < img.width; ++x) {
+      const bool on = img.at(x, y)[0] > 0;
+      lit += on ? 1 : 0;
+      outside += on && (x < 2 || x > 2 + static_cast<uint32_t>(text_width("1", 16)) || y < 4 || y >= 4 + 16) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(lit, 10);     // the glyph is drawn
+  EXPECT_EQ(outside, 0);  // inside its line, right of x and below the top
+  Rgb8Image clipped{40, 30, std::vector<uint8_t>(40 * 30 * 3, 0)};
+  draw_text(clipped, 2, 4, "1", 16, {255, 255, 255}, 0, 10);
+  for (uint32_t y = 10; y < clipped.height; ++y) {
+    for (uint32_t x = 0; x < clipped.width; ++x) ASSERT_EQ(clipped.at(x, y)[0], 0) << x << "," << y;
+  }
+  draw_text(img, 30, 25, "mmm", 16, {255, 0, 0});  // off the edge: clipped, must not crash
+  fill_rect(img, -5, -5, 10, 10, {7, 8, 9});
+  EXPECT_EQ(pixel(img, 4, 4), (std::array<uint8_t, 3>{7, 8, 9}));
+  EXPECT_EQ(pixel(img, 5, 5)[0] == 7 && pixel(img, 5, 5)[1] == 8, false);
 }
 
 TEST(ContactSheet, LaysOutOneColumnPerModel) {
