@@ -1,5 +1,11 @@
 // The sRGB transfer function (IEC 61966-2-1) and its 8-bit encoding, done on the host so PNG output is identical on
 // every device (no dependence on a driver's SRGB format conversion or dithering).
+// Kept instead of OpenImageIO's colorconvert("linear", "sRGB"), measured on 1024x768 teapot and robot renders
+// (OpenImageIO 2.4.7, best of 7 on a shared 2-core machine): colorconvert took 34 ms on one thread, 34-47 ms on all,
+// against 51-85 ms here, but its curve is a fast pow approximation that puts 29 and 132 of the 2.36 million bytes one
+// code off the correctly rounded standard curve (1085 on a uniform [0, 1] ramp), and its "sRGB" is whatever $OCIO's
+// config says when that is set. PNG bytes stay the exact curve, independent of the environment; the viewer's table
+// encoder (srgb_encoder.hpp) gives these same bytes faster than either.
 #pragma once
 
 #include <algorithm>
