@@ -10,6 +10,7 @@ add_library(fcomb_models STATIC
   models/model.cpp
   models/remez.cpp
   models/f_comb_minimax.cpp
+  models/f_comb_minimax_pp.cpp
   models/f_pieces.cpp
   models/cook_torrance.cpp
   models/low_abc.cpp

@@ -8,11 +8,12 @@ add_executable(fcomb_host_tests
   paper_claims_test.cpp
   stability_test.cpp
   minimax_test.cpp
+  minimax_pp_test.cpp
   error_budget_test.cpp
   pieces_test.cpp
 )
 target_link_libraries(fcomb_host_tests PRIVATE fcomb_analysis GTest::gtest_main)
-set_source_files_properties(stability_test.cpp pieces_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(stability_test.cpp pieces_test.cpp minimax_pp_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_definitions(fcomb_host_tests PRIVATE FCOMB_REPORT_BENCH_JSON="${PROJECT_SOURCE_DIR}/report/data/bench.json")
 gtest_discover_tests(fcomb_host_tests DISCOVERY_TIMEOUT 60)
 

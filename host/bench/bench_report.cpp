@@ -15,6 +15,21 @@ const char* name(Distribution d) { return d == Distribution::coherent ? "coheren
 
 std::string throughput_table(const ThroughputResult& r) {
   const auto& o = r.options;
+  if (o.lights > 0) {
+    std::string s = fmt::format(
+        "per-pixel cost, {} light(s) per pixel, n ~ {:g} per pixel, {} invocations ({}), {} pixels per invocation, "
+        "{} repetitions after {} warm-up (per-pixel models: block from n once per pixel, then the lobe per light; "
+        "per-material models: the host's block; pow: n per pixel for free):\n\n"
+        "| kernel | median time (ms) | IQR (ms) | time / pow, {} light(s) (median [IQR]) | net of loop / pow |\n"
+        "|---|---|---|---|---|\n",
+        o.lights, o.shininess, o.invocations, name(o.distribution), o.iterations, o.repetitions, o.warmup, o.lights);
+    for (const auto& k : r.kernels) {
+      s += fmt::format("| {} | {:.3f} | {:.3f}-{:.3f} | {:.3f} [{:.3f}, {:.3f}] | {:.3f} |\n", k.kernel.name,
+                       k.time_ns.median * 1e-6, k.time_ns.p25 * 1e-6, k.time_ns.p75 * 1e-6, k.ratio_to_pow.median,
+                       k.ratio_to_pow.p25, k.ratio_to_pow.p75, k.net_ratio_to_pow.median);
+    }
+    return s;
+  }
   std::string s = fmt::format(
       "compute throughput, n = {:g}, {} inputs ({}), {} evaluations per invocation, {} repetitions after {} "
       "warm-up:\n\n"
@@ -71,6 +86,19 @@ std::string fragment_table(const std::vector<FragmentResult>& rows) {
 
 nlohmann::json to_json(const BenchReport& r) {
   nlohmann::json j = {{"device", r.device}, {"driver", r.driver}};
+  for (const auto& t : r.per_pixel) {
+    nlohmann::json jt = {{"lights", t.options.lights},           {"shininess", t.options.shininess},
+                         {"invocations", t.options.invocations}, {"pixels_per_invocation", t.options.iterations},
+                         {"repetitions", t.options.repetitions}, {"warmup", t.options.warmup}};
+    for (const auto& k : t.kernels) {
+      jt["kernels"].push_back({{"name", k.kernel.name},
+                               {"time_ns", stats_json(k.time_ns)},
+                               {"ratio_to_pow", stats_json(k.ratio_to_pow)},
+                               {"net_ratio_to_pow", stats_json(k.net_ratio_to_pow)},
+                               {"checksum", k.checksum}});
+    }
+    j["per_pixel"].push_back(jt);
+  }
   for (const auto& t : r.throughput) {
     nlohmann::json jt = {{"distribution", name(t.options.distribution)}, {"shininess", t.options.shininess},
                          {"invocations", t.options.invocations},         {"iterations", t.options.iterations},

@@ -29,6 +29,7 @@ struct HostCostRow {
 struct BenchReport {
   std::string device, driver;
   std::vector<ThroughputResult> throughput;  // one per input distribution
+  std::vector<ThroughputResult> per_pixel;   // throughput_pp.comp, coherent inputs: 1 light, then 4 lights
   std::vector<ScalingPoint> scaling;
   std::vector<std::pair<std::string, OpCounts>> op_counts;
   std::vector<HostCostRow> host_cost;
@@ -36,7 +37,7 @@ struct BenchReport {
   std::vector<FragmentResult> render_scaling;  // teapot at several resolutions
 };
 
-std::string throughput_table(const ThroughputResult& r);
+std::string throughput_table(const ThroughputResult& r);  // with r.options.lights > 0: the per-pixel table
 std::string op_count_table(const BenchReport& r);
 std::string host_cost_table(const BenchReport& r);
 std::string scaling_table(const BenchReport& r);

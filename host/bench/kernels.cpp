@@ -20,6 +20,7 @@ constexpr Formulation kFormulations[] = {
     {"f_comb_branch", "f_comb", "F_COMB (branch)",           "if epicenter F_KV else F_KUB2 (the paper's form)",  101},
     {"f_comb_both",   "f_comb", "F_COMB (both sides)",       "both sides evaluated (F_KV in c), result selected", 102},
     {"f_comb_both_u", "f_comb", "F_COMB (both sides, u)",    "both sides evaluated in u, result selected",        103},
+    {"f_comb_minimax_pp_both", "f_comb_minimax_pp", "F_COMB minimax per pixel (both)", "both segments' Horners in 1/n, results selected", 104},
 };
 // clang-format on
 constexpr int kEmpty = 100;

@@ -70,6 +70,23 @@ BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const Benc
     report.throughput.push_back(measure_throughput(device, t));
     done(BenchSection::throughput);
   }
+  // Per-pixel cost (issue 13): the block from n once per pixel, the lobe once per light, against pow with the
+  // same number of lights in the same run; per-material F_COMB and minimax beside them.
+  for (uint32_t lights : {1u, 4u}) {
+    ThroughputOptions t;
+    for (const char* name :
+         {"empty", "blinn_phong", "f_comb", "f_comb_minimax", "f_comb_minimax_pp", "f_comb_minimax_pp_both"}) {
+      t.kernels.push_back(*find_kernel(name));
+    }
+    t.shininess = o.shininess;
+    t.invocations = o.invocations;
+    t.repetitions = o.repetitions;
+    t.warmup = o.quick ? 1 : 2;
+    t.lights = lights;
+    t.progress = [&](const std::string& s) { progress(fmt::format("per pixel, {} light(s), {}", lights, s)); };
+    report.per_pixel.push_back(measure_throughput(device, t));
+    done(BenchSection::per_pixel);
+  }
   if (o.scaling) {
     // Throughput against work: 2^16 .. 2^26 evaluations (64 per invocation), pow and F_COMB with the baseline.
     const int top = o.quick ? 18 : 26;

@@ -40,6 +40,7 @@ BenchPlan make_plan(BenchOptions options);
 enum class BenchSection {
   device,          // device and driver
   throughput,      // one more entry of throughput (one per distribution)
+  per_pixel,       // one more entry of per_pixel (1 light, then 4 lights)
   scaling,         // only with options.scaling
   fragment,        // only with options.fragment
   render_scaling,  // only with options.fragment and options.scaling

@@ -44,6 +44,7 @@ std::vector<float> benchmark_cosines(double shininess, uint32_t count, Distribut
 
 ThroughputResult measure_throughput(const vk::Device& device, const ThroughputOptions& o) {
   if (o.invocations == 0 || o.iterations == 0 || o.repetitions == 0) throw std::invalid_argument("bench: zero count");
+  if (o.lights != 0 && o.lights != 1 && o.lights != 4) throw std::invalid_argument("bench: lights must be 0, 1 or 4");
   auto index_of = [&](const char* name) {
     for (std::size_t i = 0; i < o.kernels.size(); ++i) {
       if (o.kernels[i].name == name) return i;
@@ -75,14 +76,16 @@ ThroughputResult measure_throughput(const vk::Device& device, const ThroughputOp
       p.lobe = std::make_unique<vk::Buffer>(vk::Buffer::device_local(device, sizeof(lobe), usage));
       p.lobe->upload(device, std::vector<gpu::LobeParams>{lobe});
     }
-    const auto spirv = gpu::bench_spirv(k.pieces ? "throughput_pieces.comp.spv"
-                                        : k.fp16 ? "throughput_f16.comp.spv"
-                                                 : "throughput.comp.spv");
+    const auto spirv = gpu::bench_spirv(o.lights > 0 ? "throughput_pp.comp.spv"
+                                        : k.pieces   ? "throughput_pieces.comp.spv"
+                                        : k.fp16     ? "throughput_f16.comp.spv"
+                                                     : "throughput.comp.spv");
     p.shader = std::make_unique<vk::ShaderModule>(device, std::vector<uint32_t>(spirv.begin(), spirv.end()));
     vk::ComputePipelineDesc desc;
     desc.storage_buffers = 3;
-    desc.push_constant_size = 8;
+    desc.push_constant_size = 12;
     desc.spec.add(0, static_cast<int32_t>(k.model_id)).add(1, kLocalSize).add(2, static_cast<int32_t>(o.iterations));
+    if (o.lights > 0) desc.spec.add(3, static_cast<int32_t>(o.lights));
     p.pipeline = std::make_unique<vk::ComputePipeline>(device, *p.shader, desc);
     const VkDeviceSize offset = prepared.size() * o.invocations * sizeof(float);
     p.set =
@@ -96,7 +99,8 @@ ThroughputResult measure_throughput(const vk::Device& device, const ThroughputOp
   struct Push {
     uint32_t count;
     float step;
-  } push{o.invocations, step};
+    float n_step;  // throughput_pp.comp: n drifts by 0.1 % over the iterations (unused by the other kernels)
+  } push{o.invocations, step, static_cast<float>(1e-3 / o.iterations)};
   for (uint32_t rep = 0; rep < o.warmup + o.repetitions; ++rep) {
     if (o.progress) {
       o.progress(fmt::format("{} repetition {}/{}", rep < o.warmup ? "warm-up" : "timed",

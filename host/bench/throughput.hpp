@@ -25,6 +25,10 @@ struct ThroughputOptions {
   uint32_t repetitions = 15;
   uint32_t warmup = 2;  // repetitions run and discarded first
   Distribution distribution = Distribution::coherent;
+  // 0: the one-lobe kernel (throughput.comp). 1 or 4: the per-pixel kernel (throughput_pp.comp): per pixel, the
+  // per-pixel models compute their block from n once, then every model evaluates `lights` lobes; iterations
+  // then count pixels, and evaluations_per_second counts pixels too.
+  uint32_t lights = 0;
   std::function<void(const std::string&)> progress;  // may be empty
 };
 

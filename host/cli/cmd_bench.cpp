@@ -66,6 +66,9 @@ int run(const BenchCliOptions& o) {
       case bench::BenchSection::throughput:
         std::printf("%s\n", bench::throughput_table(report.throughput.back()).c_str());
         break;
+      case bench::BenchSection::per_pixel:
+        std::printf("%s\n", bench::throughput_table(report.per_pixel.back()).c_str());
+        break;
       case bench::BenchSection::scaling:
         std::printf("scaling of compute time with work:\n\n%s\n", bench::scaling_table(report).c_str());
         break;

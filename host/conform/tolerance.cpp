@@ -8,6 +8,7 @@
 #include "models/blinn_phong.hpp"
 #include "models/cook_torrance.hpp"
 #include "models/low_abc.hpp"
+#include "models/f_comb_minimax_pp.hpp"
 #include "models/f_kub2.hpp"
 #include "models/f_kv.hpp"
 #include "models/lobe_shape.hpp"
@@ -55,6 +56,26 @@ double fit_coefficient_terms(double n, double t) {
   return total;
 }
 
+// The per-pixel minimax F_COMB (fcomb_f_comb_minimax_from_n): each lobe coefficient k (head: 1, a1, a2; tail:
+// b0..b3) is C0 + x (C1 + x C2), x = 1/n. x carries 2.5 ULP (the division), which moves the coefficient by
+// 2.5 ULP |C1 x + 2 C2 x^2|; the Horner's 2 mul + 2 add (fused or not) at most 4 ULP of |C0| + |C1| x + |C2| x^2.
+// A coefficient's error is multiplied by u^k in the lobe, so the sum is over u^k, in ULP.
+double minimax_pp_coefficient_terms(double n, double u, bool head) {
+  n = std::clamp(n, kMinimaxPpMinN, kMinimaxPpMaxN);
+  const auto& s = n < kMinimaxPpSplit ? minimax_pp::kLow : minimax_pp::kHigh;
+  const double x = 1.0 / n;
+  double total = 0.0, uk = head ? u : 1.0;  // the head's constant 1 is exact
+  const int first = head ? 0 : 0, count = head ? 2 : 4;
+  for (int k = first; k < count; ++k) {
+    const auto& c = head ? s.head : s.tail;
+    const double c0 = c[0][k], c1 = c[1][k], c2 = c[2][k];
+    total += uk * (4.0 * (std::abs(c0) + std::abs(c1) * x + std::abs(c2) * x * x) +
+                   2.5 * std::abs(c1 * x + 2.0 * c2 * x * x));
+    uk *= u;
+  }
+  return total;
+}
+
 // The tolerance of the reference at cosine c (already clamped to [0, 1]) with value `value`.
 double tolerance_at(const Variant& v, const ModelInstance& ref, double c, double value) {
   const double U = ulp(v.precision), n = ref.n(), u = lobe_u(c, n);
@@ -63,9 +84,10 @@ double tolerance_at(const Variant& v, const ModelInstance& ref, double c, double
     // Every host-coefficient lobe: the cubic that applies at u, plus, for the in-shader fits, what computing its
     // coefficients from n costs (the head's F_KV coefficients: 1 + 0.786 n t, 2 ULP each).
     const bool head = s->has_head() && u <= s->u_junction;
-    const double extra = !v.paper_fit_in_shader ? 0.0
-                         : head                 ? 6.0 * (1.0 + kFkvSlope * n * (u / n) * 2.0)
-                                                : fit_coefficient_terms(n, u / n);
+    const double extra = v.minimax_pp_in_shader   ? minimax_pp_coefficient_terms(n, u, head)
+                         : !v.paper_fit_in_shader ? 0.0
+                         : head                   ? 6.0 * (1.0 + kFkvSlope * n * (u / n) * 2.0)
+                                                  : fit_coefficient_terms(n, u / n);
     return cubic_bound(s->piece_at(u), u, U, extra) + floor;
   }
   switch (*v.reference) {
@@ -119,7 +141,9 @@ double other_side(const LobeShape& s, Branch::Kind kind, double c, bool below) {
 
 std::vector<Branch> branches(const Variant& v, const LobeShape& s) {
   const double U = ulp(v.precision);
-  const double rel = v.paper_fit_in_shader ? 32.0 * U : 0.5 * U;
+  // The per-pixel minimax junction: computed as a quadratic in x (as its coefficients above, < 8 ULP relative at
+  // u_junction >= 0.4); 16 ULP with margin. Its cut u_tail = n is exact.
+  const double rel = v.paper_fit_in_shader ? 32.0 * U : v.minimax_pp_in_shader ? 16.0 * U : 0.5 * U;
   std::vector<Branch> out;
   if (s.has_head()) out.push_back({s.u_junction, rel, Branch::Kind::junction});
   out.push_back({s.u_tail, rel, Branch::Kind::tail});

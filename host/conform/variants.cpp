@@ -4,6 +4,7 @@
 
 #include "gpu/lobe_params.hpp"
 #include "models/domain.hpp"
+#include "models/f_comb_minimax_pp.hpp"
 
 namespace fcomb::conform {
 
@@ -26,8 +27,9 @@ std::vector<Variant> all_variants(bool with_fp16) {
   std::vector<Variant> v;
   for (const CatalogueEntry& e : kCatalogue) {
     if (!e.has(kConform)) continue;
-    v.push_back({std::string(e.name), kernel_selector(e), Precision::fp32, e.model,
-                 e.evaluator == Evaluator::lobe_fit_in_shader, block_of(e)});
+    const bool in_shader = e.evaluator == Evaluator::lobe_fit_in_shader;
+    const bool pp = in_shader && e.in_shader_source() == CoeffSource::per_pixel_fit;
+    v.push_back({std::string(e.name), kernel_selector(e), Precision::fp32, e.model, in_shader && !pp, block_of(e), pp});
   }
   if (with_fp16) {
     for (const CatalogueEntry& e : kCatalogue) {
@@ -49,6 +51,10 @@ std::optional<ModelInstance> reference_instance(const Variant& v, double n, Coef
   try {
     if (v.paper_fit_in_shader) {
       return ModelInstance(Model::f_comb, std::clamp(n, kPaperFitMinN, kPaperFitMaxN), CoeffSource::paper_fit);
+    }
+    if (v.minimax_pp_in_shader) {
+      return ModelInstance(Model::f_comb_minimax, std::clamp(n, kMinimaxPpMinN, kMinimaxPpMaxN),
+                           CoeffSource::per_pixel_fit);
     }
     if (!v.reference) return std::nullopt;  // F_PIECES and the BRDFs have references of their own
     if (!supports_source(*v.reference, source)) source = CoeffSource::exact;

@@ -30,6 +30,7 @@ struct Variant {
                                      // (fcomb::cook_torrance or fcomb::low_abc by glsl_model)
   bool paper_fit_in_shader = false;  // coefficients computed in the shader from n (paper fits, n clamped to [5, 256])
   Block block = Block::lobe;
+  bool minimax_pp_in_shader = false;  // the minimax F_COMB block computed in the shader from n (per_pixel_fit)
 };
 
 // fp32: every model plus the in-shader fits variant, f_pieces and the two BRDFs; fp16: the polynomial models but

@@ -60,6 +60,11 @@ struct CatalogueEntry {
   constexpr bool is_lobe() const { return evaluator == Evaluator::lobe; }
   constexpr bool is_brdf() const { return evaluator == Evaluator::cook_torrance || evaluator == Evaluator::low_abc; }
   constexpr bool is_pieces() const { return evaluator == Evaluator::pieces || evaluator == Evaluator::pieces_indexed; }
+  // A lobe_fit_in_shader row's one source: what the shader computes its block from.
+  constexpr CoeffSource in_shader_source() const {
+    return (sources & source_bit(CoeffSource::per_pixel_fit)) != 0 ? CoeffSource::per_pixel_fit
+                                                                   : CoeffSource::paper_fit;
+  }
   constexpr bool takes_source(CoeffSource s) const {
     return sources == 0 ? s == CoeffSource::exact : (sources & source_bit(s)) != 0;
   }
@@ -77,9 +82,12 @@ inline constexpr std::array kCatalogue{
                                                                                                                                              kRender | kConform | kBench | kFloat16 | kBudget | kExportable, ""},
   CatalogueEntry{"f_kub2",             "F_KUB2",                  6, Evaluator::lobe,               Model::f_kub2,               kAllSources, kRender | kConform | kBench | kFloat16 | kBudget | kExportable, ""},
   CatalogueEntry{"f_comb",             "F_COMB",                  7, Evaluator::lobe,               Model::f_comb,               kAllSources, kRender | kConform | kBench | kFloat16 | kBudget | kExportable, "coefficient select, one Horner (the library's form)"},
-  CatalogueEntry{"f_comb_minimax",     "F_COMB minimax (fcomb)",  9, Evaluator::lobe,               Model::f_comb_minimax,       kExactOnly,  kRender | kConform | kBench | kFloat16 | kBudget | kExportable, "fcomb's minimax fit, F_COMB's code"},
+  CatalogueEntry{"f_comb_minimax",     "F_COMB minimax (fcomb)",  9, Evaluator::lobe,               Model::f_comb_minimax,       kExactOnly | source_bit(CoeffSource::per_pixel_fit),
+                                                                                                                                             kRender | kConform | kBench | kFloat16 | kBudget | kExportable, "fcomb's minimax fit, F_COMB's code"},
   CatalogueEntry{"f_comb_fit",         "F_COMB (fits in shader)", 8, Evaluator::lobe_fit_in_shader, Model::f_comb,               source_bit(CoeffSource::paper_fit),
                                                                                                                                              kRender | kConform | kBench, "coefficients from n in the shader"},
+  CatalogueEntry{"f_comb_minimax_pp",  "F_COMB minimax per pixel", 10, Evaluator::lobe_fit_in_shader, Model::f_comb_minimax,     source_bit(CoeffSource::per_pixel_fit),
+                                                                                                                                             kRender | kConform | kBench, "minimax block from n in the shader (select, Horner in 1/n), then the lobe"},
   CatalogueEntry{"f_pieces",           "F_PIECES (fcomb)",      110, Evaluator::pieces,             std::nullopt,                0,           kConform | kBench, "k cubic pieces (1e-3), block in registers, coefficients by selects"},
   CatalogueEntry{"f_pieces_indexed",   "F_PIECES (indexed load)",  111, Evaluator::pieces_indexed,     std::nullopt,                0,           kConform | kBench, "k cubic pieces (1e-3), coeff[i] loaded from the buffer per evaluation"},
   CatalogueEntry{"cook_torrance",      "Cook-Torrance (Beckmann)",   20, Evaluator::cook_torrance,      std::nullopt,                0,           kRender | kConform | kBench,

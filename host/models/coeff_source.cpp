@@ -7,6 +7,7 @@ std::string_view to_string(CoeffSource s) {
     case CoeffSource::exact: return "exact";
     case CoeffSource::paper_closed_form: return "paper_closed_form";
     case CoeffSource::paper_fit: return "paper_fit";
+    case CoeffSource::per_pixel_fit: return "per_pixel_fit";
   }
   return "?";
 }
@@ -21,7 +22,8 @@ std::string_view to_string(ConnectSource s) {
 }
 
 std::optional<CoeffSource> parse_coeff_source(std::string_view s) {
-  for (auto v : {CoeffSource::exact, CoeffSource::paper_closed_form, CoeffSource::paper_fit}) {
+  for (auto v :
+       {CoeffSource::exact, CoeffSource::paper_closed_form, CoeffSource::paper_fit, CoeffSource::per_pixel_fit}) {
     if (s == to_string(v)) return v;
   }
   return std::nullopt;
@@ -39,6 +41,7 @@ ConnectSource default_connect_source(CoeffSource s) {
     case CoeffSource::exact: return ConnectSource::exact;
     case CoeffSource::paper_closed_form: return ConnectSource::paper_precise;
     case CoeffSource::paper_fit: return ConnectSource::paper_simplified;
+    case CoeffSource::per_pixel_fit: return ConnectSource::exact;  // no F_COMB junction of its own
   }
   return ConnectSource::exact;
 }

@@ -10,6 +10,7 @@ enum class CoeffSource {
   exact,              // the interpolation system solved in double
   paper_closed_form,  // the printed A, B, C / A2, B2, C2 formulas (sec. 2 and 3), evaluated literally
   paper_fit,          // the printed power-of-two polynomials in n, valid for n in [5, 256] (F_KUB2 only)
+  per_pixel_fit,      // the minimax F_COMB's per-pixel functions of n (f_comb_minimax_pp.hpp; minimax F_COMB only)
 };
 
 enum class ConnectSource {

@@ -29,6 +29,7 @@ CubicCoefficients f_kub_coefficients(double n, CoeffSource source) {
                                               {1.0, kFkubQ, kFkubG, 0.0});
     case CoeffSource::paper_closed_form: return closed_form(n);
     case CoeffSource::paper_fit: break;
+    case CoeffSource::per_pixel_fit: throw DomainError("F_KUB: per_pixel_fit exists only for the minimax F_COMB");
   }
   throw DomainError(
       "F_KUB: the paper gives no power-of-two fit for F_KUB (only for F_KUB2); use exact or paper_closed_form");

@@ -62,6 +62,7 @@ CubicCoefficients f_kub2_coefficients(double n, CoeffSource source) {
     case CoeffSource::paper_fit:
       require_shininess(n, kPaperFitMinN, kPaperFitMaxN, "F_KUB2 (paper_fit)");
       return power_of_two_fit(n);
+    case CoeffSource::per_pixel_fit: break;
   }
   throw DomainError("F_KUB2: unknown coefficient source");
 }

@@ -6,6 +6,7 @@
 #include "domain.hpp"
 #include "f_kub.hpp"
 #include "f_kub2.hpp"
+#include "f_comb_minimax_pp.hpp"
 #include "f_kv.hpp"
 #include "phong.hpp"
 #include "schlick.hpp"
@@ -82,7 +83,10 @@ ModelInstance::ModelInstance(Model model, double n, CoeffSource source, std::opt
     }
     case Model::f_comb_minimax: {
       // The table (5e-8 from the direct fit, no fitting at load) where it reaches, the direct fit below n = 5.
-      const auto x = n >= kMinimaxTableMinN ? minimax_fcomb_from_table(n) : fit_minimax_fcomb(n);
+      // per_pixel_fit: the shader's functions of n (f_comb_minimax_pp.hpp), in double.
+      const auto x = source == CoeffSource::per_pixel_fit ? minimax_fcomb_per_pixel(n)
+                     : n >= kMinimaxTableMinN             ? minimax_fcomb_from_table(n)
+                                                          : fit_minimax_fcomb(n);
       params_ = x;
       shape_ = minimax_fcomb_shape(x);
       break;

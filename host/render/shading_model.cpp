@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "models/domain.hpp"
+#include "models/f_comb_minimax_pp.hpp"
 #include "models/roughness_mapping.hpp"
 
 namespace fcomb::render {
@@ -15,6 +16,7 @@ std::vector<ShadingModel> all_shading_models() {
     if (!e.has(kRender)) continue;
     ShadingModel m{std::string(e.name), e.glsl_id, e.model.value_or(Model::blinn_phong),
                    e.evaluator == Evaluator::lobe_fit_in_shader};
+    if (m.fit_in_shader) m.fit_source = e.in_shader_source();
     // The BRDFs take their n from the material's lobe, so their reference is exact Blinn-Phong at that n.
     if (e.evaluator == Evaluator::cook_torrance) m.brdf = ShadingModel::Brdf::cook_torrance;
     if (e.evaluator == Evaluator::low_abc) m.brdf = ShadingModel::Brdf::low_abc;
@@ -62,7 +64,7 @@ CoefficientSet make_coefficients(const ShadingModel& model, double n, CoeffSourc
   if (model.fit_in_shader) {
     // The shader clamps n into the fits' range itself; only shape.x = n is read.
     require_shininess(n, kMinShininess, kMaxShininess, "shininess");
-    set.source = CoeffSource::paper_fit;
+    set.source = model.fit_source;
     set.params.shape[0] = static_cast<float>(n);
     return set;
   }
@@ -80,6 +82,10 @@ CoefficientSet make_coefficients(const ShadingModel& model, double n, CoeffSourc
 
 ModelInstance reference_instance(const CoefficientSet& set) {
   if (set.model.is_brdf()) return ModelInstance(Model::blinn_phong, set.n);
+  if (set.model.fit_in_shader && set.model.fit_source == CoeffSource::per_pixel_fit) {
+    return ModelInstance(set.model.reference, std::clamp(set.n, kMinimaxPpMinN, kMinimaxPpMaxN),
+                         CoeffSource::per_pixel_fit);
+  }
   if (set.model.fit_in_shader) {
     return ModelInstance(Model::f_comb, std::clamp(set.n, kPaperFitMinN, kPaperFitMaxN), CoeffSource::paper_fit);
   }

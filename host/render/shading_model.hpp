@@ -33,7 +33,8 @@ struct ShadingModel {
   std::string name;            // CLI and output name: "f_comb", "f_comb_fit", ...
   int glsl_id = 0;             // FCOMB_MODEL_* in shaders/include/fcomb/lobe.glsl
   Model reference;             // the host model whose coefficients (and double reference) it uses
-  bool fit_in_shader = false;  // f_comb_fit: only n is passed, the shader derives the rest
+  bool fit_in_shader = false;  // f_comb_fit, f_comb_minimax_pp: only n is passed, the shader derives the rest
+  CoeffSource fit_source = CoeffSource::paper_fit;  // what the shader derives it by (fit_in_shader only)
   enum class Brdf { none, cook_torrance, low_abc };
   Brdf brdf = Brdf::none;  // a physically based BRDF (reference is then blinn_phong, the lobe n comes from)
 

@@ -3,6 +3,7 @@ fcomb_add_spirv(fcomb_bench_kernels_spirv FCOMB_BENCH_SPV
   throughput.comp
   throughput_f16.comp
   throughput_pieces.comp
+  throughput_pp.comp
   INCLUDE_DIRS ${FCOMB_GLSL_INCLUDE_DIR} .
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv
 )

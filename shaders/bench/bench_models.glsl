@@ -11,6 +11,7 @@
 #define FCOMB_BENCH_F_COMB_BRANCH 101
 #define FCOMB_BENCH_F_COMB_BOTH 102
 #define FCOMB_BENCH_F_COMB_BOTH_U 103
+#define FCOMB_BENCH_F_COMB_MINIMAX_PP_BOTH 104  // fcomb_f_comb_minimax_from_n_both: both segments, results selected
 #define FCOMB_BENCH_F_PIECES 110          // fcomb_f_pieces on the block copied once per invocation (selects)
 #define FCOMB_BENCH_F_PIECES_INDEXED 111  // fcomb_f_pieces_at with coeff[i] loaded from the buffer (computed index)
 
@@ -31,6 +32,7 @@ float fcomb_bench_model(int model, float c, FcombLobe lobe) {
     case FCOMB_BENCH_F_COMB_BRANCH: return fcomb_f_comb_branch(c, lobe);
     case FCOMB_BENCH_F_COMB_BOTH: return fcomb_f_comb_both(c, lobe);
     case FCOMB_BENCH_F_COMB_BOTH_U: return fcomb_f_comb_both_u(c, lobe);
+    case FCOMB_BENCH_F_COMB_MINIMAX_PP_BOTH: return fcomb_f_comb_minimax(c, fcomb_f_comb_minimax_from_n_both(lobe.shape.x));
   }
   return fcomb_specular(model, c, lobe);
 }

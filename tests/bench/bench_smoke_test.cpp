@@ -44,6 +44,8 @@ TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
     // F_PIECES computes the fit at 1e-3 (host/bench/throughput.cpp).
     const ModelInstance model = k.kernel.name == "f_comb_fit"
                                     ? ModelInstance(Model::f_comb, 80.0, CoeffSource::paper_fit)
+                                : k.kernel.name.starts_with("f_comb_minimax_pp")
+                                    ? ModelInstance(Model::f_comb_minimax, 80.0, CoeffSource::per_pixel_fit)
                                     : ModelInstance(k.kernel.coefficients, 80.0);
     const CubicPieces pieces = fit_cubic_pieces(80.0, 1e-3);
     const gpu::LobeParams brdf_block = k.kernel.brdf ? brdf_bench_block(k.kernel.model_id, 80.0) : gpu::LobeParams{};

@@ -8,6 +8,8 @@ fcomb_add_spirv(fcomb_conform_test_shaders FCOMB_CONFORM_TEST_SPV
   shaders/broken_brdf_fresnel4.comp
   shaders/broken_brdf_no_nl_cut.comp
   shaders/broken_brdf_no_cos4.comp
+  shaders/broken_minimax_pp_one_segment.comp
+  shaders/broken_minimax_pp_no_x2_term.comp
   INCLUDE_DIRS ${FCOMB_GLSL_INCLUDE_DIR}
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
 )

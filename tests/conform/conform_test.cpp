@@ -36,7 +36,7 @@ class Conform : public test::LavapipeTest {
 // The full default grid, every variant: what `fcomb conform` runs.
 TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
   const ConformReport r = run_conformance(*device_, ConformOptions{});
-  ASSERT_EQ(r.results.size(), 19u);  // 9 models + in-shader fits + 2 f_pieces entry points + 2 BRDFs + 5 float16
+  ASSERT_EQ(r.results.size(), 20u);  // 9 models + 2 in-shader (fits, minimax per pixel) + 2 f_pieces + 2 BRDFs + 5 fp16
   for (const auto& v : r.results) {
     EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
     EXPECT_EQ(v.checked, v.inputs * r.shininess) << v.variant.name;
@@ -110,6 +110,22 @@ TEST_F(Conform, FailsOnAMissingResultClamp) {
   const ConformReport r = run_conformance(*device_, o);
   EXPECT_FALSE(r.passed());
   EXPECT_GT(r.results.at(0).out_of_range, 0u);
+}
+
+// The per-pixel minimax F_COMB (block computed in the shader from n) passes with its derived tolerances, and two
+// plausible wrong kernels fail: one segment for every n, and a linear instead of quadratic fit in 1/n.
+TEST_F(Conform, MinimaxPerPixelPassesAndWrongKernelsFail) {
+  ConformOptions o = small({"f_comb_minimax_pp"});
+  const ConformReport good = run_conformance(*device_, o);
+  ASSERT_EQ(good.results.size(), 1u);
+  EXPECT_TRUE(good.passed()) << good.results[0].failures << " failures, ratio " << good.results[0].max_tolerance_ratio;
+  EXPECT_LE(good.results[0].max_abs_vs_reference, kAbsoluteTarget);
+  for (const char* broken : {"broken_minimax_pp_one_segment.comp.spv", "broken_minimax_pp_no_x2_term.comp.spv"}) {
+    o.spirv_override = kernel(broken);
+    const ConformReport r = run_conformance(*device_, o);
+    EXPECT_FALSE(r.passed()) << broken;
+    EXPECT_GT(r.results.at(0).failures, 0u) << broken;
+  }
 }
 
 TEST_F(Conform, FailsWhenResultsAreNotWritten) {

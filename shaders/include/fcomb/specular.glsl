@@ -7,6 +7,7 @@
 #include "blinn_phong.glsl"
 #include "f_comb.glsl"
 #include "f_comb_minimax.glsl"
+#include "f_comb_minimax_pp.glsl"
 #include "f_kub.glsl"
 #include "f_kub2.glsl"
 #include "f_kv.glsl"
@@ -29,6 +30,7 @@ float fcomb_specular(int model, float c, FcombLobe lobe) {
     case FCOMB_MODEL_F_COMB: return fcomb_f_comb(c, lobe);
     case FCOMB_MODEL_F_COMB_FIT: return fcomb_f_comb_fit(c, n);
     case FCOMB_MODEL_F_COMB_MINIMAX: return fcomb_f_comb_minimax(c, lobe);
+    case FCOMB_MODEL_F_COMB_MINIMAX_PP: return fcomb_f_comb_minimax_pp(c, n);
   }
   return 0.0;
 }
