@@ -16,7 +16,7 @@ Method (numpy only):
      as its least-squares quadratic in x) and the tail rows run to u = n; step 2 as above.
   The shader cuts at u_tail = n (c <= 0): the tail cubic decreases through 0 before n, so max(p, 0) is the cut.
   4. A dense check (2000 n log-spaced in [1, 10000], 4000 u each) prints the max error per range.
-With --write the constants (rounded to float32) replace the GENERATED blocks of
+With --write the constants (rounded to float32) replace the GENERATED blocks (clang-format off in C++) of
 shaders/include/fcomb/f_comb_minimax_pp.glsl and host/models/f_comb_minimax_pp_constants.hpp. The bound the
 constants meet is pinned by tests/minimax_pp_test.cpp (dense real n, double mirror of the shader).
 """
