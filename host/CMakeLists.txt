@@ -64,6 +64,8 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES IMPORTED_GLOBAL TRUE)
 find_package(glm CONFIG REQUIRED)
 add_library(fcomb_render STATIC
   render/scene_loader.cpp
+  render/gltf_json_bounds.cpp
+  render/gltf_schema_check.cpp
   render/mesh_validation.cpp
   render/normal_generation.cpp
   render/shininess_mapping.cpp

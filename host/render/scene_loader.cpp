@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -12,8 +13,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
+#include "render/gltf_json_bounds.hpp"
+#include "render/gltf_schema_check.hpp"
 #include "render/input_error.hpp"
 #include "render/mesh_validation.hpp"
 #include "render/normal_generation.hpp"
@@ -36,18 +40,72 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;
 }
 
-bool is_binary_gltf(const std::filesystem::path& path) {
+// The scene file's bytes, read once: the bounds and schema checks and tinygltf all see these same bytes (a file
+// changed between a check and tinygltf's own read could otherwise slip past the check). The size is bounded before
+// reading: a .gltf is all JSON text (kMaxJsonBytes); a .glb's JSON chunk is bounded by its header, and the whole
+// .glb by the 32-bit length tinygltf takes.
+struct SceneBytes {
+  std::vector<unsigned char> data;
+  bool binary = false;
+};
+
+SceneBytes read_scene_bytes(const std::filesystem::path& path) {
+  const std::string what = path.string();
   std::ifstream in(path, std::ios::binary);
-  std::array<char, 8> header{};
-  in.read(header.data(), 8);
-  if (!in || std::string_view(header.data(), 4) != "glTF") return false;
-  // tinygltf does not check the container version; the binary layout read here is version 2's.
-  uint32_t version = 0;
-  std::memcpy(&version, header.data() + 4, 4);
-  if (version != 2) {
-    throw InputError(fmt::format("malformed glTF {}: .glb container version {}, not 2", path.string(), version));
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!in || ec) throw InputError(fmt::format("cannot read scene {}: {}", what, ec ? ec.message() : "open failed"));
+  std::array<unsigned char, 20> header{};
+  in.read(reinterpret_cast<char*>(header.data()), header.size());
+  const auto got = static_cast<std::size_t>(in.gcount());
+  SceneBytes out;
+  out.binary = got >= 4 && std::memcmp(header.data(), "glTF", 4) == 0;
+  if (out.binary) {
+    // tinygltf does not check the container version; the binary layout read here is version 2's.
+    uint32_t version = 0;
+    if (got >= 8) std::memcpy(&version, header.data() + 4, 4);
+    if (got >= 8 && version != 2) {
+      throw InputError(fmt::format("malformed glTF {}: .glb container version {}, not 2", what, version));
+    }
+    if (size > std::numeric_limits<uint32_t>::max()) {
+      throw InputError(fmt::format("malformed glTF {}: a .glb is at most 4 GiB (its length field is 32-bit)", what));
+    }
+    if (got == header.size()) {
+      uint32_t json_length = 0;
+      std::memcpy(&json_length, header.data() + 12, 4);
+      check_json_size(json_length, what);
+    }
+  } else {
+    check_json_size(size, what);
   }
-  return true;
+  out.data.resize(static_cast<std::size_t>(size));
+  in.clear();  // a file shorter than the header set eof
+  in.seekg(0);
+  in.read(reinterpret_cast<char*>(out.data.data()), static_cast<std::streamsize>(out.data.size()));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size) {
+    throw InputError(fmt::format("cannot read scene {}: it changed size while being read", what));
+  }
+  return out;
+}
+
+// Everything decided on the raw JSON before tinygltf walks it: size and nesting depth (tinygltf and nlohmann's
+// conversion recurse once per level), then the schema's rules, on an nlohmann parse of the bounded text.
+void check_raw_json(const SceneBytes& bytes, const std::string& what) {
+  const std::string_view text =
+      bytes.binary ? glb_json_chunk(bytes.data.data(), bytes.data.size(), what)
+                   : std::string_view(reinterpret_cast<const char*>(bytes.data.data()), bytes.data.size());
+  check_json_bounds(text, what);
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("malformed glTF {}: JSON: {}", what, e.what()));
+  }
+  try {
+    check_gltf_schema(doc);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("malformed glTF {}: {}", what, e.what()));
+  }
 }
 
 // External files (buffers, images) are read only if they are regular files inside the scene's folder (after
@@ -101,11 +159,18 @@ tinygltf::Model parse_file(const std::filesystem::path& path, std::vector<std::f
   if (!ec) jail.root = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec).parent_path(), ec);
   if (ec) throw InputError(fmt::format("cannot read scene {}: {}", path.string(), ec.message()));
   loader.SetFsCallbacks({file_exists_any, tinygltf::ExpandFilePath, read_inside, tinygltf::WriteWholeFile, &jail});
+  const SceneBytes bytes = read_scene_bytes(path);
+  check_raw_json(bytes, path.string());
   tinygltf::Model model;
   std::string err;
   std::string warn;
-  const bool ok = is_binary_gltf(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
-                                       : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+  // The folder tinygltf resolves relative URIs against, as its LoadASCIIFromFile would derive it from the name.
+  const std::string base_dir = path.parent_path().string();
+  const auto size = static_cast<unsigned int>(bytes.data.size());  // < 4 GiB: read_scene_bytes bounds it
+  const bool ok = bytes.binary
+                      ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data.data(), size, base_dir)
+                      : loader.LoadASCIIFromString(&model, &err, &warn,
+                                                   reinterpret_cast<const char*>(bytes.data.data()), size, base_dir);
   if (!ok) {
     throw InputError(fmt::format("malformed glTF {}: {}", path.string(),
                                  one_line(err.empty() ? "tinygltf could not parse it" : err)));
@@ -174,7 +239,7 @@ Material read_material(const tinygltf::Material& m, std::size_t index) {
     throw InputError(what + ": baseColorFactor must be 4 finite numbers");
   }
   for (int k = 0; k < 3; ++k) {
-    // The spec bounds the factor to [0, 1]; clamp rather than reject, as viewers do.
+    // Already within [0, 1] (check_gltf_schema); the clamp keeps this function safe on its own.
     out.base_color[k] = static_cast<float>(std::clamp(pbr.baseColorFactor[static_cast<std::size_t>(k)], 0.0, 1.0));
   }
   if (!std::isfinite(pbr.roughnessFactor)) throw InputError(what + ": roughnessFactor is not finite");

@@ -71,7 +71,7 @@ def data_uri(data):
 
 def gltf_bytes(doc, data, embed=True):
     doc = copy.deepcopy(doc)
-    if embed and data is not None and "uri" not in doc["buffers"][0]:
+    if embed and data is not None and doc.get("buffers") and "uri" not in doc["buffers"][0]:
         doc["buffers"][0]["uri"] = data_uri(data)
     # sort_keys: deterministic; allow_nan stays on so the NaN cases can be written (as the JSON extension NaN).
     return json.dumps(doc, sort_keys=True, indent=1).encode("utf-8")
@@ -96,12 +96,15 @@ class Corpus:
         self.rows = []
         self.names = set()
 
-    def add(self, name, content, expect, pattern, what):
+    def add(self, name, content, expect, pattern, what, size=None):
+        """size: extend the file to this many bytes with a hole (sparse: costs no disk, reads as zeros)."""
         assert name not in self.names, name
         assert "\t" not in pattern + what
         self.names.add(name)
         with open(os.path.join(self.scenes, name), "wb") as f:
             f.write(content)
+            if size is not None:
+                f.truncate(size)
         self.rows.append((name, str(expect), pattern or "-", what))  # "-": no pattern (a tab pair would collapse)
 
     def bad(self, name, content, pattern, what):
@@ -123,6 +126,9 @@ def mutate(fn, **base_args):
     if isinstance(r, bytes):  # the mutation returned new buffer bytes
         data = r
     return doc, data
+
+
+from corpus_schema import hostile_and_schema_cases  # noqa: E402  (the cases added for issue 15)
 
 
 def main():
@@ -377,8 +383,8 @@ def main():
     case("scene_node_missing.gltf", set_(["scenes", 0, "nodes"], [3]), r"node 3|node|malformed",
          "scene names node 3 of 1")
     case("default_scene_missing.gltf", set_(["scene"], 7), r"scene 7|scene|malformed", "default scene 7 of 1")
-    case("empty_scene.gltf", set_(["scenes", 0, "nodes"], []), r"no triangles|nothing to draw",
-         "the scene lists no nodes (policy: an error)")
+    case("empty_scene.gltf", lambda d: d["scenes"][0].pop("nodes"), r"no triangles|nothing to draw",
+         "the scene has no nodes (policy: an error)")
     case("only_meshless_nodes.gltf", lambda d: d.update({"nodes": [{"name": "empty"}]}),
          r"no triangles|nothing to draw", "one node without a mesh and nothing else (policy: an error)")
     case("singular_only.gltf", set_(["nodes", 0, "scale"], [0, 0, 0]), r"no triangles|nothing to draw",
@@ -455,7 +461,7 @@ def main():
                   "extensionsUsed": ["KHR_lights_punctual"],
                   "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", "intensity": 20}]}}})),
         "file camera and a point light on the same node")
-    good("default_scene_1.gltf", lambda d: d.update({"scene": 1, "scenes": [{"nodes": []}, {"nodes": [0]}]}),
+    good("default_scene_1.gltf", lambda d: d.update({"scene": 1, "scenes": [{}, {"nodes": [0]}]}),
          "two scenes, the default one (1) has the mesh")
     good("unused_broken_accessor.gltf", lambda d: d["accessors"].append(
         {"bufferView": 1, "componentType": FLOAT, "count": 1000, "type": "MAT4"}),
@@ -472,9 +478,6 @@ def main():
          "'./sub/../quad.bin' stays inside the folder")
     good("shininess_extras.gltf", set_(["materials", 0, "extras"], {"fcomb": {"shininess": 200, "model": "f_kub"}}),
          "extras.fcomb.shininess and model")
-    good("base_color_out_of_range.gltf",
-         set_(["materials", 0, "pbrMetallicRoughness", "baseColorFactor"], [7, -3, 0.5, 1]),
-         "baseColorFactor outside [0, 1] (clamped, as viewers do)")
     good("ignored_texture.gltf", lambda d: d.update({
         "images": [{"uri": "data:image/png;base64,AAAA"}], "textures": [{"source": 0}],
         "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]}),
@@ -482,15 +485,7 @@ def main():
     good("huge_position.gltf", lambda d: None,
          "positions of +-3e38: finite float32, so valid glTF; the GPU overflows to an empty image, never NaN pixels",
          pos=[(-3e38, -3e38, 0), (3e38, -3e38, 0), (3e38, 3e38, 0), (-3e38, 3e38, 0)])
-    # Known leniency (tinygltf 2.7, not fcomb's validation): an optional factor of the wrong shape is dropped while
-    # parsing and the glTF default (white) is used, so fcomb never sees it. Harmless (no NaN, no out-of-range read);
-    # pinned here so a change in behaviour is noticed.
-    good("lenient_base_color_3.gltf",
-         set_(["materials", 0, "pbrMetallicRoughness", "baseColorFactor"], [1, 1, 1]),
-         "LENIENT: baseColorFactor of 3 numbers, tinygltf substitutes the default")
-    good("lenient_base_color_string.gltf",
-         set_(["materials", 0, "pbrMetallicRoughness", "baseColorFactor"], "red"),
-         "LENIENT: baseColorFactor as a string, tinygltf substitutes the default")
+    hostile_and_schema_cases(c, case, good, set_, gltf_bytes=gltf_bytes, base=base)
     c.write_manifest()
     bad = sum(1 for r in c.rows if r[1] == "2")
     print("make_corpus: %d scenes (%d malformed, %d valid) in %s" % (len(c.rows), bad, len(c.rows) - bad, c.out))
