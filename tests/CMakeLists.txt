@@ -69,6 +69,11 @@ add_subdirectory(brdf)
 add_subdirectory(view)
 
 # libFuzzer target (tools/fuzz.sh configures build-fuzz/ with clang and -DFCOMB_BUILD_FUZZERS=ON).
+# fuzz_bounded runs it for 60 s in build/fuzz/ (its own clang build), seeded with the malformed-scene corpus;
+# skipped (exit 77) without clang-14's libFuzzer runtime.
+add_test(NAME fuzz_bounded COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_bounded.sh ${PROJECT_SOURCE_DIR}
+                                   ${CMAKE_BINARY_DIR}/fuzz 60)
+set_tests_properties(fuzz_bounded PROPERTIES LABELS reliability SKIP_RETURN_CODE 77 TIMEOUT 900)
 option(FCOMB_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(FCOMB_BUILD_FUZZERS)
   add_subdirectory(fuzz)
