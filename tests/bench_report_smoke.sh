@@ -20,4 +20,13 @@ check "report from the bench run" "$fcomb" report --quick --out "$tmp/report" --
 check "report page and plots" test -s "$tmp/report/README.md" -a -s "$tmp/report/report.json" -a -s "$tmp/report/pareto_32-100.png"
 check "report lists the physically based models' cost" grep -q "^| Cook-Torrance (Beckmann) | [0-9]" "$tmp/report/README.md"
 check "report rejects a missing input" bash -c "'$fcomb' report --out '$tmp/r2' --bench /nonexistent.json 2>/dev/null; test \$? -eq 2"
+data="$(cd "$(dirname "$0")/.." && pwd)/report/data"
+python3 -c "
+import json, sys
+j = json.load(open('$data/conform.json')); j['passed'] = False
+json.dump(j, open('$tmp/failed_conform.json', 'w'))
+json.dump({'passed': True, 'results': 'not a list'}, open('$tmp/bogus_conform.json', 'w'))
+"
+check "report of a failed conformance is exit 1 (and still writes the page)" bash -c "'$fcomb' report --out '$tmp/r3' --analyze '$data/analyze' --bench '$data/bench.json' --conform '$tmp/failed_conform.json' >/dev/null 2>&1; test \$? -eq 1 && test -s '$tmp/r3/README.md'"
+check "report of a wrongly shaped conform.json is exit 2, one line, no traceback" bash -c "'$fcomb' report --out '$tmp/r4' --analyze '$data/analyze' --bench '$data/bench.json' --conform '$tmp/bogus_conform.json' 2>'$tmp/r4.err' >/dev/null; test \$? -eq 2 && ! grep -q Traceback '$tmp/r4/data/report.log' '$tmp/r4.err'"
 finish "bench/report smoke"

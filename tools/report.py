@@ -292,6 +292,11 @@ def main(argv) -> int:
         analyze_path = os.path.join(data, "analyze", "analyze.json")
         analyze = load(analyze_path) if os.path.exists(analyze_path) else None
         rows = join(conform, bench)
+    except (KeyError, TypeError, ValueError, AttributeError) as e:
+        # A file of the right JSON but the wrong shape: one line, exit 2, never a traceback.
+        print(f"{PROG}: error: the inputs are not fcomb conform/bench/analyze output ({type(e).__name__}: {e})",
+              file=sys.stderr)
+        return 2
     except InputError as e:
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return 2

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <vector>
 
@@ -59,6 +60,16 @@ void copy_into(const fs::path& from, const fs::path& to) {
   fs::create_directories(to.parent_path(), ec);
   fs::copy(from, to, fs::copy_options::overwrite_existing | fs::copy_options::recursive, ec);
   if (ec) throw OutputError(fmt::format("cannot copy {} to {}: {}", from.string(), to.string(), ec.message()));
+}
+
+bool conformance_passed(const fs::path& conform_json) {
+  std::ifstream in(conform_json);
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    return j.at("passed").get<bool>() && j.value("validation_messages", 0) == 0;
+  } catch (const nlohmann::json::exception& e) {
+    throw DomainError(fmt::format("{}: not a `fcomb conform --json` file ({})", conform_json.string(), e.what()));
+  }
 }
 
 int run(const ReportOptions& o) {
@@ -117,6 +128,13 @@ int run(const ReportOptions& o) {
   if (rc != 0)
     throw OutputError(fmt::format("tools/report.py failed with {} (see {})", rc, (data / "report.log").string()));
   std::printf("report: %s/README.md\n", out.string().c_str());
+  // The page is written either way (it marks the failing models), but a report of a failed conformance is a
+  // failed check, not a success.
+  if (!conformance_passed(data / "conform.json")) {
+    std::fprintf(stderr, "fcomb report: the conformance it summarises failed (see %s)\n",
+                 (data / "conform.json").string().c_str());
+    return kExitCheckFailed;
+  }
   return kExitOk;
 }
 

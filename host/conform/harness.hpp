@@ -59,8 +59,10 @@ struct VariantResult {
   bool absolute_target_met = true;    // fp32 non-pow lobe models: max_abs_vs_reference <= 2e-6 (not the BRDFs)
   std::vector<Offender> worst;
   std::vector<BandError> bands;
+  // A variant that checked nothing (every n skipped by its source) has not passed: it has shown nothing.
   bool passed() const {
-    return failures == 0 && unwritten == 0 && non_finite == 0 && out_of_range == 0 && absolute_target_met;
+    return checked > 0 && failures == 0 && unwritten == 0 && non_finite == 0 && out_of_range == 0 &&
+           absolute_target_met;
   }
 };
 

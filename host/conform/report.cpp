@@ -12,6 +12,7 @@ std::string verdict(const VariantResult& r) {
   auto add = [&](std::size_t count, const char* what) {
     if (count) why += fmt::format("{}{} {}", why.empty() ? "" : ", ", count, what);
   };
+  if (r.checked == 0) why = fmt::format("nothing checked: all {} shininess values skipped", r.skipped_n);
   add(r.failures, "outside tolerance");
   add(r.unwritten, "unwritten");
   add(r.non_finite, "NaN/inf");

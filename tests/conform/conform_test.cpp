@@ -72,10 +72,29 @@ TEST_F(Conform, Float32ModelsMeetTheAbsoluteTarget) {
 
 TEST_F(Conform, PaperSourcesPassToo) {
   for (auto s : {CoeffSource::paper_closed_form, CoeffSource::paper_fit}) {
-    ConformOptions o = small({"f_kub", "f_kub2", "f_comb"});
+    // Only the models that have the source: F_KUB has no paper fit, and falling back to exact would test nothing.
+    std::vector<std::string> names;
+    for (Model m : {Model::f_kub, Model::f_kub2, Model::f_comb}) {
+      if (supports_source(m, s)) names.emplace_back(to_string(m));
+    }
+    ConformOptions o = small(names);
     o.source = s;
-    EXPECT_TRUE(run_conformance(*device_, o).passed()) << to_string(s);
+    const ConformReport r = run_conformance(*device_, o);
+    EXPECT_TRUE(r.passed()) << to_string(s);
+    ASSERT_EQ(r.results.size(), names.size());
+    for (const auto& v : r.results) {
+      EXPECT_EQ(v.source, to_string(s)) << v.variant.name << " ran on another source";
+      EXPECT_GT(v.checked, 0u) << v.variant.name;
+    }
   }
+}
+
+TEST(ConformVerdict, AVariantThatCheckedNothingHasNotPassed) {
+  VariantResult r;
+  r.skipped_n = 75;  // every n outside the source's range: no result was compared with anything
+  EXPECT_FALSE(r.passed());
+  r.checked = 1;
+  EXPECT_TRUE(r.passed());
 }
 
 TEST_F(Conform, FailsOnACoefficientPerturbedBy1e4) {
