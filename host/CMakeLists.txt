@@ -103,21 +103,37 @@ add_library(fcomb_outputs STATIC cli/output_files.cpp)
 target_include_directories(fcomb_outputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcomb_outputs PRIVATE fmt::fmt)
 
-add_executable(fcomb
-  cli/main.cpp
+# The subcommands both executables have (devices, coeffs, conform, bench) and the front end they share: no image,
+# glTF or window library below them.
+add_library(fcomb_cli_core STATIC
+  cli/app.cpp
   cli/cmd_coeffs.cpp
-  cli/cmd_analyze.cpp
   cli/cmd_conform.cpp
   cli/cmd_devices.cpp
-  cli/cmd_render.cpp
-  cli/cmd_compare.cpp
-  cli/render_setup.cpp
+  cli/cmd_bench.cpp
   cli/vulkan_session.cpp
   cli/exit_codes.cpp
 )
-target_link_libraries(fcomb PRIVATE fcomb_analysis fcomb_conform fcomb_render_cli fcomb_outputs CLI11::CLI11)
+target_include_directories(fcomb_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fcomb_cli_core PUBLIC fcomb_analysis fcomb_conform fcomb_bench fcomb_outputs CLI11::CLI11 glm::glm)
+# bench's default --assets (the fragment scenes) is the source tree's assets/.
+target_compile_definitions(fcomb_cli_core PRIVATE FCOMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(fcomb
+  cli/main.cpp
+  cli/cmd_analyze.cpp
+  cli/cmd_render.cpp
+  cli/cmd_compare.cpp
+  cli/render_setup.cpp
+)
+target_link_libraries(fcomb PRIVATE fcomb_cli_core fcomb_render_cli)
 # The one executable lives at build/fcomb so the README's commands stay short.
 set_target_properties(fcomb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# fcomb-core: the device checks for a bare GPU machine (tools/device-check.sh); build/fcomb-core beside fcomb.
+add_executable(fcomb-core cli/main_core.cpp)
+target_link_libraries(fcomb-core PRIVATE fcomb_cli_core)
+set_target_properties(fcomb-core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # fcomb_export and fcomb export-brdf (BRDF Explorer files; GLSL from shaders/export/, compiled at build time).
 add_subdirectory(export)

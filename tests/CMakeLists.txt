@@ -30,6 +30,11 @@ add_test(NAME output_safety COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_te
                                     ${PROJECT_SOURCE_DIR}/assets)
 set_tests_properties(output_safety PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300)
 
+# tools/device-check.sh on lavapipe (--allow-cpu) and fcomb-core's link promise (no image, glTF, window library).
+add_test(NAME device_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/device_check_test.sh ${PROJECT_SOURCE_DIR}
+                                   ${PROJECT_BINARY_DIR})
+set_tests_properties(device_check PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600)
+
 # The command line: exit codes, one-line errors, well-formed JSON, no half-written files.
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:fcomb>)
 

@@ -6,16 +6,23 @@ add_library(fcomb_bench STATIC
   opcount.cpp
   host_cost.cpp
   bench_report.cpp
-  fragment.cpp
   plan.cpp
 )
 target_include_directories(fcomb_bench PUBLIC ${PROJECT_SOURCE_DIR}/host)
-target_link_libraries(fcomb_bench PUBLIC fcomb_models fcomb::vk fcomb_bench_spirv fcomb_render nlohmann_json::nlohmann_json)
+target_link_libraries(fcomb_bench PUBLIC fcomb_models fcomb::vk fcomb_bench_spirv nlohmann_json::nlohmann_json)
 
-# The `fcomb bench` subcommand lives with the library it drives.
-target_sources(fcomb PRIVATE ${PROJECT_SOURCE_DIR}/host/cli/cmd_bench.cpp ${PROJECT_SOURCE_DIR}/host/cli/cmd_report.cpp)
-# `fcomb report` runs tools/report.py with the set-up's Python.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/host/cli/cmd_report.cpp ${PROJECT_SOURCE_DIR}/host/cli/cmd_bench.cpp
+# The fragment measurements render scenes, so they need the renderer (glTF, OpenImageIO). An executable links
+# exactly one of these two: `fcomb` the real one, `fcomb-core` (no renderer) the one that says it is absent
+# (bench/fragment.hpp, fragment_available). Object libraries, so the choice does not depend on link order.
+add_library(fcomb_bench_fragment OBJECT fragment.cpp)
+target_link_libraries(fcomb_bench_fragment PUBLIC fcomb_bench fcomb_render)
+add_library(fcomb_bench_no_fragment OBJECT fragment_unavailable.cpp)
+target_link_libraries(fcomb_bench_no_fragment PUBLIC fcomb_bench)
+
+# `fcomb report` runs tools/report.py with the set-up's Python (it lives with the benchmark it summarises).
+target_sources(fcomb PRIVATE ${PROJECT_SOURCE_DIR}/host/cli/cmd_report.cpp)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/host/cli/cmd_report.cpp
   TARGET_DIRECTORY fcomb PROPERTIES
   COMPILE_DEFINITIONS FCOMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(fcomb PRIVATE fcomb_bench)
+target_link_libraries(fcomb PRIVATE fcomb_bench fcomb_bench_fragment)
+target_link_libraries(fcomb-core PRIVATE fcomb_bench fcomb_bench_no_fragment)

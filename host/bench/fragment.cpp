@@ -14,6 +14,8 @@
 
 namespace fcomb::bench {
 
+bool fragment_available() { return true; }
+
 std::vector<FragmentResult> measure_fragment(const vk::Device& device, const FragmentScene& fs,
                                              const FragmentOptions& o) {
   const auto pow_it = std::find(o.models.begin(), o.models.end(), "blinn_phong");

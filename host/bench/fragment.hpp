@@ -34,6 +34,10 @@ struct FragmentResult {
   Stats ratio_to_pow;
 };
 
+// False in an executable built without the renderer (fcomb-core, fragment_unavailable.cpp): run_plan then skips
+// the fragment sections and says so, and measure_fragment must not be called.
+bool fragment_available();
+
 // Throws std::invalid_argument without blinn_phong, render::InputError for a bad scene.
 std::vector<FragmentResult> measure_fragment(const vk::Device& device, const FragmentScene& scene,
                                              const FragmentOptions& options);

@@ -105,7 +105,8 @@ BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const Benc
     }
     done(BenchSection::scaling);
   }
-  if (o.fragment) {
+  if (o.fragment && !fragment_available()) progress("fragment measurements skipped: this build has no renderer");
+  if (o.fragment && fragment_available()) {
     // Fragment cost: a full-screen shading pass (inside a sphere's silhouette) and the Teapot, 1 sample per pixel.
     const std::vector<std::string> models{"blinn_phong", "schlick", "spherical_gaussian", "f_kv",          "f_kub",
                                           "f_kub2",      "f_comb",  "f_comb_fit",         "f_comb_minimax"};
