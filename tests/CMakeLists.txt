@@ -11,9 +11,10 @@ add_executable(fcomb_host_tests
   minimax_pp_test.cpp
   error_budget_test.cpp
   pieces_test.cpp
+  schlick_forms_test.cpp
 )
 target_link_libraries(fcomb_host_tests PRIVATE fcomb_analysis GTest::gtest_main)
-set_source_files_properties(stability_test.cpp pieces_test.cpp minimax_pp_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(stability_test.cpp pieces_test.cpp minimax_pp_test.cpp schlick_forms_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_definitions(fcomb_host_tests PRIVATE FCOMB_REPORT_BENCH_JSON="${PROJECT_SOURCE_DIR}/report/data/bench.json")
 gtest_discover_tests(fcomb_host_tests DISCOVERY_TIMEOUT 60)
 
@@ -34,6 +35,10 @@ set_tests_properties(output_safety PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}"
 add_test(NAME device_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/device_check_test.sh ${PROJECT_SOURCE_DIR}
                                    ${PROJECT_BINARY_DIR})
 set_tests_properties(device_check PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600)
+
+# docs/lavapipe-costs.md's formulation table is what the committed benchmark file gives.
+add_test(NAME lavapipe_costs_doc COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/formulations_table.py
+         ${PROJECT_SOURCE_DIR}/report/data/bench_formulations.json ${PROJECT_SOURCE_DIR}/docs/lavapipe-costs.md --check)
 
 # The command line: exit codes, one-line errors, well-formed JSON, no half-written files.
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:fcomb>)

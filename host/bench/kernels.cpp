@@ -20,6 +20,15 @@ constexpr Formulation kFormulations[] = {
     {"f_comb_branch", "f_comb", "F_COMB (branch)",           "if epicenter F_KV else F_KUB2 (the paper's form)",  101},
     {"f_comb_both",   "f_comb", "F_COMB (both sides)",       "both sides evaluated (F_KV in c), result selected", 102},
     {"f_comb_both_u", "f_comb", "F_COMB (both sides, u)",    "both sides evaluated in u, result selected",        103},
+    {"schlick_u_form",  "schlick", "Schlick (u form, before)", "c / (n (1 - c) + c): the library's form until issue 14", 122},
+    {"schlick_printed", "schlick", "Schlick (as printed)",     "c / (n - n c + c): cancels near c = 1",             105},
+    {"schlick_n_form",  "schlick", "Schlick (n + c (1 - n))",  "c / (n + c (1 - n)): cancels near c = 1",           106},
+    {"schlick_fma",     "schlick", "Schlick (fma)",            "c / fma(n, 1 - c, c)",                              107},
+    {"schlick_rcp",     "schlick", "Schlick (reciprocal)",     "c * (1 / (n (1 - c) + c))",                         108},
+    {"schlick_swapped", "schlick", "Schlick (c + n (1 - c))",  "c / (c + n (1 - c)): the library's roundings",      109},
+    {"schlick_t_clamped", "schlick", "Schlick (t clamped)",  "t = sat(1 - c): (1 - t) / (n t + 1 - t)",           120},
+    {"schlick_unclamped", "schlick", "Schlick (no clamp, probe)", "a probe: no cosine clamp (not a usable lobe)",  121},
+    {"f_comb_t",      "f_comb", "F_COMB (t clamped)",        "u = n max(1 - c, 0): the clamp on t, before the multiply", 123},
     {"f_comb_minimax_pp_both", "f_comb_minimax_pp", "F_COMB minimax per pixel (both)", "both segments' Horners in 1/n, results selected", 104},
 };
 // clang-format on

@@ -7,7 +7,6 @@
 
 int main(int argc, char** argv) {
   using namespace fcomb::cli;
-  CLI::App app{"fcomb-core: fcomb's device checks (conformance, compute benchmark) without the renderer",
-               "fcomb-core"};
+  CLI::App app{"fcomb-core: fcomb's device checks (conformance, compute benchmark) without the renderer", "fcomb-core"};
   return run_app(app, {add_coeffs_command, add_conform_command, add_devices_command, add_bench_command}, argc, argv);
 }

@@ -102,8 +102,10 @@ double tolerance_at(const Variant& v, const ModelInstance& ref, double c, double
       return (std::log(2.0) * z_err + U * (3.0 + 2.0 * std::abs(z))) * value + floor;
     }
     case Model::schlick:
-      // u (2 ULP), u + c (1), division (2.5 ULP): 5.5 ULP of the result.
-      return 5.5 * U * value + floor;
+      // In t = 1 - c (fcomb/schlick.glsl): t and 1 - t (1 ULP each), n t (1), the sum (1), the division (2.5), and
+      // t's rounding seen through n t (1): 7.5 ULP of the result. Below c = 0.5, 1 - t moves c by up to 2^-25
+      // absolute: value / c times that, value / c = 1 / (n t + c) <= 1.
+      return 7.5 * U * value + (c < 0.5 && c > 0.0 ? 0x1p-25 * value / c : 0.0) + floor;
     case Model::spherical_gaussian:
       // exp(-u): (3 + 2u) ULP, plus u's 2 ULP as a relative error 2 ULP u of the result.
       return U * (3.0 + 4.0 * u) * value + floor;

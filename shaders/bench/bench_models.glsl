@@ -6,12 +6,22 @@
 #include "fcomb/brdf.glsl"
 #include "fcomb/specular.glsl"
 #include "f_comb_forms.glsl"
+#include "schlick_forms.glsl"
 
 #define FCOMB_BENCH_EMPTY 100
 #define FCOMB_BENCH_F_COMB_BRANCH 101
 #define FCOMB_BENCH_F_COMB_BOTH 102
 #define FCOMB_BENCH_F_COMB_BOTH_U 103
 #define FCOMB_BENCH_F_COMB_MINIMAX_PP_BOTH 104  // fcomb_f_comb_minimax_from_n_both: both segments, results selected
+#define FCOMB_BENCH_SCHLICK_PRINTED 105  // c / (n - n c + c), as printed (schlick_forms.glsl)
+#define FCOMB_BENCH_SCHLICK_N_FORM 106   // c / (n + c (1 - n))
+#define FCOMB_BENCH_SCHLICK_FMA 107      // c / fma(n, 1 - c, c)
+#define FCOMB_BENCH_SCHLICK_RCP 108      // c * (1 / (n (1 - c) + c))
+#define FCOMB_BENCH_SCHLICK_SWAPPED 109  // c / (c + n (1 - c))
+#define FCOMB_BENCH_SCHLICK_T_CLAMPED 120  // t = sat(1 - c), (1 - t) / (n t + 1 - t)
+#define FCOMB_BENCH_SCHLICK_UNCLAMPED 121  // a probe: the library's arithmetic without the clamp
+#define FCOMB_BENCH_SCHLICK_U_FORM 122    // c / (n (1 - c) + c): the library's form before issue 14
+#define FCOMB_BENCH_F_COMB_T 123          // u = n max(1 - c, 0): the clamp on t, before the multiply
 #define FCOMB_BENCH_F_PIECES 110          // fcomb_f_pieces on the block copied once per invocation (selects)
 #define FCOMB_BENCH_F_PIECES_INDEXED 111  // fcomb_f_pieces_at with coeff[i] loaded from the buffer (computed index)
 
@@ -32,6 +42,15 @@ float fcomb_bench_model(int model, float c, FcombLobe lobe) {
     case FCOMB_BENCH_F_COMB_BRANCH: return fcomb_f_comb_branch(c, lobe);
     case FCOMB_BENCH_F_COMB_BOTH: return fcomb_f_comb_both(c, lobe);
     case FCOMB_BENCH_F_COMB_BOTH_U: return fcomb_f_comb_both_u(c, lobe);
+    case FCOMB_BENCH_SCHLICK_PRINTED: return fcomb_schlick_printed(c, lobe.shape.x);
+    case FCOMB_BENCH_SCHLICK_N_FORM: return fcomb_schlick_n_form(c, lobe.shape.x);
+    case FCOMB_BENCH_SCHLICK_FMA: return fcomb_schlick_fma(c, lobe.shape.x);
+    case FCOMB_BENCH_SCHLICK_RCP: return fcomb_schlick_rcp(c, lobe.shape.x);
+    case FCOMB_BENCH_SCHLICK_SWAPPED: return fcomb_schlick_swapped(c, lobe.shape.x);
+    case FCOMB_BENCH_SCHLICK_T_CLAMPED: return fcomb_schlick_t_clamped(c, lobe.shape.x);
+    case FCOMB_BENCH_SCHLICK_UNCLAMPED: return fcomb_schlick_unclamped(c, lobe.shape.x);
+    case FCOMB_BENCH_SCHLICK_U_FORM: return fcomb_schlick_u_form(c, lobe.shape.x);
+    case FCOMB_BENCH_F_COMB_T: return fcomb_f_comb_t(c, lobe);
     case FCOMB_BENCH_F_COMB_MINIMAX_PP_BOTH: return fcomb_f_comb_minimax(c, fcomb_f_comb_minimax_from_n_both(lobe.shape.x));
   }
   return fcomb_specular(model, c, lobe);

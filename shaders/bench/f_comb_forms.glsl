@@ -34,4 +34,13 @@ float fcomb_f_comb_both_u(float c, FcombLobe lobe) {
   return u <= lobe.shape.z ? head : tail;
 }
 
+// The library's select and Horner with u taken as n times a saturated t = 1 - c (the clamp before the multiply,
+// as in fcomb_schlick) instead of clamping u after it.
+float fcomb_f_comb_t(float c, FcombLobe lobe) {
+  float t = max(1.0 - c, 0.0);
+  float u = lobe.shape.x * t;
+  vec4 k = u <= lobe.shape.z ? lobe.epicenter : lobe.cubic;
+  return fcomb_cubic_lobe(u, k, lobe.shape.y);
+}
+
 #endif  // FCOMB_BENCH_F_COMB_FORMS_GLSL
