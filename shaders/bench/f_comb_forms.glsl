@@ -43,4 +43,23 @@ float fcomb_f_comb_t(float c, FcombLobe lobe) {
   return fcomb_cubic_lobe(u, k, lobe.shape.y);
 }
 
+// A probe of the c q(u) form: both sides as c times a polynomial in u, F_KV = c (1 - 0.786 u) and F_KUB2's cubic
+// p(u) = (1 - u / n) (a0 + a1 u + a2 u^2) (its c-form A c^3 + B c^2 + C c has no constant term, so p(n) = 0 and
+// the division by 1 - u / n = c is exact). Three selects, a two-step Horner and a multiply by c instead of four
+// selects and a three-step Horner. The a_k are derived here from the block by synthetic division; the loop
+// hoists that (the block is uniform), so this times the evaluation as if the host had stored the a_k.
+float fcomb_f_comb_cq(float c, FcombLobe lobe) {
+  float inv_n = 1.0 / lobe.shape.x;
+  float a0 = lobe.cubic.x;
+  float a1 = lobe.cubic.y + a0 * inv_n;
+  float a2 = lobe.cubic.z + a1 * inv_n;
+  float u = fcomb_lobe_u_from_cosine(c, lobe.shape.x);
+  bool head = u <= lobe.shape.z;
+  float q0 = head ? 1.0 : a0;
+  float q1 = head ? -FCOMB_F_KV_SLOPE : a1;
+  float q2 = head ? 0.0 : a2;
+  float q = q0 + u * (q1 + u * q2);
+  return u < lobe.shape.y ? max(min(c, 1.0) * q, 0.0) : 0.0;
+}
+
 #endif  // FCOMB_BENCH_F_COMB_FORMS_GLSL
