@@ -68,6 +68,8 @@ add_library(fcomb_render STATIC
   render/gltf_json_bounds.cpp
   render/gltf_schema_check.cpp
   render/mesh_validation.cpp
+  render/gltf_accessor.cpp
+  render/primitive_assembly.cpp
   render/normal_generation.cpp
   render/shininess_mapping.cpp
   render/shading_model.cpp

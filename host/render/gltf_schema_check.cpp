@@ -291,17 +291,26 @@ std::size_t component_count(const std::string& type) {
   return 0;
 }
 
-void check_sparse(const json& s, const At& at) {
-  integer(s, "count", at, at_least(1), true);
+// tinygltf 2.7 holds sparse counts and offsets in 32-bit ints: a larger value would wrap before fcomb sees it.
+void within_int32(const std::optional<double>& v, const At& at) {
+  if (v && *v > 2147483647.0) throw InputError(fmt::format("{} is {}; fcomb's limit is 2^31 - 1", at.path, *v));
+}
+
+void check_sparse(const json& s, const At& at, double accessor_count) {
+  const auto count = integer(s, "count", at, at_least(1), true);
+  // "The number of elements ... MUST be less than or equal to the accessor's count" (accessor.sparse.count).
+  if (count && *count > accessor_count)
+    fail(at / "count", fmt::format("is {}, above the accessor's count {}", *count, accessor_count));
+  within_int32(count, at / "count");
   const At iat = (at / "indices").cite("accessor.sparse.indices.schema.json");
   const json& indices = object(*present(s, "indices", iat, true), iat);
   id(indices, "bufferView", iat, true);
-  integer(indices, "byteOffset", iat, at_least(0));
+  within_int32(integer(indices, "byteOffset", iat, at_least(0)), iat / "byteOffset");
   int_enum(indices, "componentType", iat, {5121, 5123, 5125}, true);
   const At vat = (at / "values").cite("accessor.sparse.values.schema.json");
   const json& values = object(*present(s, "values", vat, true), vat);
   id(values, "bufferView", vat, true);
-  integer(values, "byteOffset", vat, at_least(0));
+  within_int32(integer(values, "byteOffset", vat, at_least(0)), vat / "byteOffset");
 }
 
 void check_accessor(const json& a, const At& at) {
@@ -314,13 +323,13 @@ void check_accessor(const json& a, const At& at) {
                                         component_bytes(*component)));
   }
   boolean(a, "normalized", at);
-  integer(a, "count", at, at_least(1), true);
+  const auto count = integer(a, "count", at, at_least(1), true);
   string_enum(a, "type", at, {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"}, true);
   const std::size_t n = component_count(a.at("type").get<std::string>());
   number_array(a, "min", at, n);  // "The length is determined by the value of the type property"
   number_array(a, "max", at, n);
   if (const json* s = member(a, "sparse"))
-    check_sparse(object(*s, at / "sparse"), (at / "sparse").cite("accessor.sparse.schema.json"));
+    check_sparse(object(*s, at / "sparse"), (at / "sparse").cite("accessor.sparse.schema.json"), *count);
 }
 
 void check_buffer_view(const json& v, const At& at) {

@@ -27,6 +27,10 @@ nlohmann::json scene_json(const Scene& scene) {
     triangles += p.indices.size() / 3;
     generated += p.generated_normals ? 1 : 0;
   }
+  nlohmann::json skipped = nlohmann::json::array();
+  for (const SkippedPrimitive& p : scene.skipped_primitives) {
+    skipped.push_back({{"mesh", p.mesh}, {"primitive", p.primitive}, {"mode", p.mode}, {"reason", "not triangles"}});
+  }
   std::size_t drawn = 0;
   for (const DrawInstance& d : scene.instances) drawn += scene.primitives[d.primitive].indices.size() / 3;
   return {{"name", scene.name},
@@ -37,6 +41,7 @@ nlohmann::json scene_json(const Scene& scene) {
           {"triangles_drawn", drawn},
           {"materials", scene.materials.size()},
           {"bounds", {{"min", vec3(scene.bounds.min)}, {"max", vec3(scene.bounds.max)}}},
+          {"skipped_primitives", skipped},
           {"warnings", scene.warnings}};
 }
 

@@ -45,6 +45,14 @@ struct Material {
   std::optional<std::string> model;  // extras.fcomb.model when present (a model name, checked later)
 };
 
+// A primitive in the file that is not drawn: POINTS and LINES modes have no surface to shade with a lobe. Listed
+// in the render JSON and the warnings rather than refusing the scene.
+struct SkippedPrimitive {
+  std::size_t mesh = 0;
+  std::size_t primitive = 0;
+  std::string mode;  // "POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"
+};
+
 // One primitive placed in the world by its node's accumulated transform.
 struct DrawInstance {
   uint32_t primitive = 0;
@@ -85,6 +93,7 @@ struct Scene {
   std::optional<Camera> camera;       // the first perspective camera node in traversal order
   Bounds bounds;                      // world space, over every instance
   std::vector<std::string> warnings;  // recoverable oddities (regenerated normals, skipped degenerate nodes)
+  std::vector<SkippedPrimitive> skipped_primitives;  // each once, however many nodes use its mesh
   std::vector<std::filesystem::path> input_files;  // the files it was read from (canonical): no output may replace one
 };
 

@@ -21,6 +21,7 @@
 #include "render/input_error.hpp"
 #include "render/mesh_validation.hpp"
 #include "render/normal_generation.hpp"
+#include "render/primitive_assembly.hpp"
 
 namespace fcomb::render {
 namespace {
@@ -384,8 +385,13 @@ class Builder {
     }
     const auto& prims = model_.meshes[mesh].primitives;
     for (std::size_t p = 0; p < prims.size(); ++p) {
+      const std::optional<uint32_t> drawn = primitive(mesh, p);
+      if (!drawn) {  // points or lines: read and checked, not drawn
+        require_material(prims[p].material, mesh, p);
+        continue;
+      }
       DrawInstance d;
-      d.primitive = primitive(mesh, p);
+      d.primitive = *drawn;
       d.material = material(prims[p].material, mesh, p);
       d.world = world;
       scene_.instances.push_back(d);
@@ -398,28 +404,27 @@ class Builder {
     }
   }
 
-  uint32_t primitive(std::size_t mesh, std::size_t p) {
+  // The scene's primitive for mesh `mesh` primitive `p`, or none when its mode draws no triangles.
+  std::optional<uint32_t> primitive(std::size_t mesh, std::size_t p) {
     const auto key = std::make_pair(mesh, p);
     if (auto it = primitive_index_.find(key); it != primitive_index_.end()) return it->second;
     const tinygltf::Primitive& prim = model_.meshes[mesh].primitives[p];
     const std::string what = mesh_name(model_, mesh, p);
-    if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES) {
-      throw InputError(fmt::format("{}: primitive mode {} is not supported (only triangles, mode 4)", what, prim.mode));
-    }
     const auto pos = prim.attributes.find("POSITION");
     if (pos == prim.attributes.end()) throw InputError(what + ": no POSITION attribute");
     MeshPrimitive out;
     out.name = what;
     out.positions = read_vec3_accessor(model_, pos->second, what + " POSITION");
     require_finite(out.positions, what + " POSITION");
+    std::vector<uint32_t> vertices;  // in the order the mode assembles them
     if (prim.indices >= 0) {
-      out.indices = read_index_accessor(model_, prim.indices, what + " indices");
+      vertices = read_index_accessor(model_, prim.indices, what + " indices");
     } else {
       if (out.positions.size() > std::numeric_limits<uint32_t>::max()) throw InputError(what + ": too many vertices");
-      out.indices.resize(out.positions.size());
-      for (std::size_t i = 0; i < out.indices.size(); ++i) out.indices[i] = static_cast<uint32_t>(i);
+      vertices.resize(out.positions.size());
+      for (std::size_t i = 0; i < vertices.size(); ++i) vertices[i] = static_cast<uint32_t>(i);
     }
-    require_triangle_indices(out.indices, out.positions.size(), what);
+    require_indices_below(vertices, out.positions.size(), what);
     if (const auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end()) {
       out.normals = read_vec3_accessor(model_, nrm->second, what + " NORMAL");
       if (out.normals.size() != out.positions.size()) {
@@ -431,6 +436,15 @@ class Builder {
         out.normals.clear();
       }
     }
+    if (!mode_has_triangles(prim.mode)) {
+      // Checked like a drawn primitive above (a broken file is refused whatever its mode), then left out.
+      scene_.warnings.push_back(
+          fmt::format("{}: {} is not drawn (no surface to shade): skipped", what, mode_name(prim.mode)));
+      scene_.skipped_primitives.push_back({mesh, p, mode_name(prim.mode)});
+      primitive_index_[key] = std::nullopt;
+      return std::nullopt;
+    }
+    out.indices = triangle_list(prim.mode, vertices, what);
     if (out.normals.empty()) {
       out.normals = smooth_normals(out.positions, out.indices);
       out.generated_normals = true;
@@ -442,10 +456,14 @@ class Builder {
     return index;
   }
 
-  uint32_t material(int index, std::size_t mesh, std::size_t p) {
+  void require_material(int index, std::size_t mesh, std::size_t p) const {
     if (index < -1 || index >= static_cast<int>(model_.materials.size())) {
       throw InputError(fmt::format("{}: material {} does not exist", mesh_name(model_, mesh, p), index));
     }
+  }
+
+  uint32_t material(int index, std::size_t mesh, std::size_t p) {
+    require_material(index, mesh, p);
     if (auto it = material_index_.find(index); it != material_index_.end()) return it->second;
     Material m;
     if (index >= 0) {
@@ -461,7 +479,7 @@ class Builder {
 
   const tinygltf::Model& model_;
   Scene& scene_;
-  std::map<std::pair<std::size_t, std::size_t>, uint32_t> primitive_index_;
+  std::map<std::pair<std::size_t, std::size_t>, std::optional<uint32_t>> primitive_index_;
   std::map<int, uint32_t> material_index_;
   std::set<int> visited_;
 };
@@ -503,7 +521,13 @@ Scene load_scene(const std::filesystem::path& path) {
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", path.string(), e.what()));
   }
-  if (scene.instances.empty()) throw InputError(fmt::format("{}: the scene has no triangles to draw", path.string()));
+  if (scene.instances.empty()) {
+    throw InputError(fmt::format("{}: the scene has no triangles to draw{}", path.string(),
+                                 scene.skipped_primitives.empty()
+                                     ? ""
+                                     : fmt::format(" (its {} primitive(s) are all points or lines, which fcomb skips)",
+                                                   scene.skipped_primitives.size())));
+  }
   return scene;
 }
 

@@ -18,6 +18,7 @@ that the user could want, and silently writing a background-only image hides a b
 import base64
 import copy
 import json
+import math
 import os
 import struct
 import sys
@@ -42,7 +43,8 @@ def base(pos=QUAD_POS, idx=QUAD_IDX, index_type=USHORT):
     fmt = {UBYTE: "B", USHORT: "H", UINT: "I"}[index_type]
     i = pad4(struct.pack("<%d%s" % (len(idx), fmt), *idx))
     data = p + i
-    finite = [c for c in pos if all(abs(x) < 1e30 for x in c)] or [(0.0, 0.0, 0.0)]
+    # min/max as the validator checks them (the non-finite cases are refused before they matter)
+    finite = [c for c in pos if all(math.isfinite(x) for x in c)] or [(0.0, 0.0, 0.0)]
     doc = {
         "asset": {"version": "2.0", "generator": "fcomb tests/corpus/make_corpus.py"},
         "scene": 0,
@@ -129,6 +131,7 @@ def mutate(fn, **base_args):
 
 
 from corpus_schema import hostile_and_schema_cases  # noqa: E402  (the cases added for issue 15)
+from corpus_geometry import geometry_cases  # noqa: E402  (sparse accessors and primitive modes, issue 13)
 
 
 def main():
@@ -255,8 +258,6 @@ def main():
          r"bufferView|accessor", "accessor names bufferView 9 of 2")
     case("bufferview_bad_buffer.gltf", set_(["bufferViews", 0, "buffer"], 3),
          r"buffer", "bufferView names buffer 3 of 1")
-    case("accessor_no_bufferview.gltf", lambda d: d["accessors"][0].pop("bufferView"),
-         r"bufferView|accessor", "POSITION without bufferView (all zeros in glTF; not supported)")
     case("count_stride_beyond.gltf", set_(["bufferViews", 0, "byteStride"], 40),
          r"range|stride|accessor", "count 4 x byteStride 40 runs past a 48-byte view")
     case("stride_smaller_than_element.gltf", set_(["bufferViews", 0, "byteStride"], 4),
@@ -273,9 +274,6 @@ def main():
          r"count 0|count|vertex|accessor|malformed", "POSITION count 0 (zero-vertex mesh)")
     case("zero_indices.gltf", set_(["accessors", 1, "count"], 0),
          r"count 0|count|indices|accessor|malformed", "index count 0")
-    case("sparse_accessor.gltf", set_(["accessors", 0, "sparse"], {
-        "count": 1, "indices": {"bufferView": 1, "componentType": USHORT},
-        "values": {"bufferView": 0}}), r"sparse|accessor|malformed", "sparse POSITION accessor")
 
     # ---- types ------------------------------------------------------------------------------------------------
     case("position_ubyte.gltf", set_(["accessors", 0, "componentType"], UBYTE),
@@ -304,12 +302,6 @@ def main():
          "5 indices", idx=[0, 1, 2, 0, 2])
     case("non_indexed_not_multiple_of_3.gltf", lambda d: d["meshes"][0]["primitives"][0].pop("indices"),
          r"multiple of 3|indices", "4 vertices, no indices")
-    case("mode_lines.gltf", set_(["meshes", 0, "primitives", 0, "mode"], 1), r"mode 1|mode|triangles",
-         "LINES primitive")
-    case("mode_points.gltf", set_(["meshes", 0, "primitives", 0, "mode"], 0), r"mode 0|mode|triangles",
-         "POINTS primitive")
-    case("mode_triangle_strip.gltf", set_(["meshes", 0, "primitives", 0, "mode"], 5), r"mode 5|mode|triangles",
-         "TRIANGLE_STRIP primitive (not supported)")
     case("mode_invalid.gltf", set_(["meshes", 0, "primitives", 0, "mode"], 77), r"mode|triangles|malformed",
          "mode 77")
     case("missing_position.gltf", set_(["meshes", 0, "primitives", 0, "attributes"], {"NORMAL": 0}),
@@ -486,6 +478,7 @@ def main():
          "positions of +-3e38: finite float32, so valid glTF; the GPU overflows to an empty image, never NaN pixels",
          pos=[(-3e38, -3e38, 0), (3e38, -3e38, 0), (3e38, 3e38, 0), (-3e38, 3e38, 0)])
     hostile_and_schema_cases(c, case, good, set_, gltf_bytes=gltf_bytes, base=base)
+    geometry_cases(c, base, gltf_bytes, pack_positions)
     c.write_manifest()
     bad = sum(1 for r in c.rows if r[1] == "2")
     print("make_corpus: %d scenes (%d malformed, %d valid) in %s" % (len(c.rows), bad, len(c.rows) - bad, c.out))

@@ -12,6 +12,7 @@ add_executable(fcomb_render_tests
   sphere_reference_test.cpp
   models_render_test.cpp
   scene_loader_test.cpp
+  geometry_loader_test.cpp
   gltf_json_bounds_test.cpp
   image_tools_test.cpp
 )

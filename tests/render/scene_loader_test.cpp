@@ -73,9 +73,9 @@ TEST_F(SceneLoaderTest, MissingAndMalformedFiles) {
   }
 }
 
-TEST_F(SceneLoaderTest, RejectsNonTriangles) {
-  doc.json["meshes"][0]["primitives"][0]["mode"] = 1;
-  EXPECT_NE(error_of(doc).find("mode 1 is not supported"), std::string::npos);
+TEST_F(SceneLoaderTest, ASceneOfOnlyLinesHasNothingToDraw) {
+  doc.json["meshes"][0]["primitives"][0]["mode"] = 1;  // more cases: geometry_loader_test.cpp
+  EXPECT_NE(error_of(doc).find("no triangles to draw"), std::string::npos);
 }
 
 TEST_F(SceneLoaderTest, RejectsMissingPosition) {
