@@ -29,7 +29,7 @@ nlohmann::json scene_json(const Scene& scene) {
   }
   nlohmann::json skipped = nlohmann::json::array();
   for (const SkippedPrimitive& p : scene.skipped_primitives) {
-    skipped.push_back({{"mesh", p.mesh}, {"primitive", p.primitive}, {"mode", p.mode}, {"reason", "not triangles"}});
+    skipped.push_back({{"mesh", p.mesh}, {"primitive", p.primitive}, {"mode", p.mode}, {"reason", p.reason}});
   }
   std::size_t drawn = 0;
   for (const DrawInstance& d : scene.instances) drawn += scene.primitives[d.primitive].indices.size() / 3;

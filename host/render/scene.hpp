@@ -45,12 +45,14 @@ struct Material {
   std::optional<std::string> model;  // extras.fcomb.model when present (a model name, checked later)
 };
 
-// A primitive in the file that is not drawn: POINTS and LINES modes have no surface to shade with a lobe. Listed
-// in the render JSON and the warnings rather than refusing the scene.
+// A primitive in the file that is not drawn: POINTS and LINES have no surface to shade with a lobe, and one
+// without POSITION is skipped as the spec advises. Listed in the render JSON and the warnings rather than refusing
+// the scene.
 struct SkippedPrimitive {
   std::size_t mesh = 0;
   std::size_t primitive = 0;
-  std::string mode;  // "POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"
+  std::string mode;    // "POINTS", "LINES", "LINE_LOOP", "LINE_STRIP", or a triangle mode without POSITION
+  std::string reason;  // "LINES is not drawn (no surface to shade)", "no POSITION attribute"
 };
 
 // One primitive placed in the world by its node's accumulated transform.

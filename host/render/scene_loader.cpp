@@ -411,7 +411,12 @@ class Builder {
     const tinygltf::Primitive& prim = model_.meshes[mesh].primitives[p];
     const std::string what = mesh_name(model_, mesh, p);
     const auto pos = prim.attributes.find("POSITION");
-    if (pos == prim.attributes.end()) throw InputError(what + ": no POSITION attribute");
+    if (pos == prim.attributes.end()) {
+      // "When positions are not specified, client implementations SHOULD skip primitive's rendering" (spec
+      // §3.7.2.1). Its indices, if any, are still read, so a broken accessor is refused as for a drawn primitive.
+      if (prim.indices >= 0) read_index_accessor(model_, prim.indices, what + " indices");
+      return skip(key, what, "no POSITION attribute", mode_name(prim.mode));
+    }
     MeshPrimitive out;
     out.name = what;
     out.positions = read_vec3_accessor(model_, pos->second, what + " POSITION");
@@ -438,11 +443,7 @@ class Builder {
     }
     if (!mode_has_triangles(prim.mode)) {
       // Checked like a drawn primitive above (a broken file is refused whatever its mode), then left out.
-      scene_.warnings.push_back(
-          fmt::format("{}: {} is not drawn (no surface to shade): skipped", what, mode_name(prim.mode)));
-      scene_.skipped_primitives.push_back({mesh, p, mode_name(prim.mode)});
-      primitive_index_[key] = std::nullopt;
-      return std::nullopt;
+      return skip(key, what, mode_name(prim.mode) + " is not drawn (no surface to shade)", mode_name(prim.mode));
     }
     out.indices = triangle_list(prim.mode, vertices, what);
     if (out.normals.empty()) {
@@ -454,6 +455,14 @@ class Builder {
     scene_.primitives.push_back(std::move(out));
     primitive_index_[key] = index;
     return index;
+  }
+
+  std::optional<uint32_t> skip(const std::pair<std::size_t, std::size_t>& key, const std::string& what,
+                               const std::string& why, const std::string& mode) {
+    scene_.warnings.push_back(fmt::format("{}: {}: skipped", what, why));
+    scene_.skipped_primitives.push_back({key.first, key.second, mode, why});
+    primitive_index_[key] = std::nullopt;
+    return std::nullopt;
   }
 
   void require_material(int index, std::size_t mesh, std::size_t p) const {
@@ -522,11 +531,12 @@ Scene load_scene(const std::filesystem::path& path) {
     throw InputError(fmt::format("{}: {}", path.string(), e.what()));
   }
   if (scene.instances.empty()) {
+    std::set<std::string> reasons;
+    for (const SkippedPrimitive& p : scene.skipped_primitives) reasons.insert(p.reason);
+    std::string why;
+    for (const std::string& r : reasons) why += (why.empty() ? "" : "; ") + r;
     throw InputError(fmt::format("{}: the scene has no triangles to draw{}", path.string(),
-                                 scene.skipped_primitives.empty()
-                                     ? ""
-                                     : fmt::format(" (its {} primitive(s) are all points or lines, which fcomb skips)",
-                                                   scene.skipped_primitives.size())));
+                                 why.empty() ? "" : fmt::format(" (every primitive is skipped: {})", why)));
   }
   return scene;
 }

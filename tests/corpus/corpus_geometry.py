@@ -108,7 +108,8 @@ def geometry_cases(c, base, gltf_bytes, pack_positions):
     add("mode_strip_two_vertices.gltf", mode(5), 2, r"TRIANGLE_STRIP of 2 vertices has no triangle",
         "TRIANGLE_STRIP of 2 indices", idx=[0, 1])
     for m, name in [(0, "points"), (1, "lines"), (2, "line_loop"), (3, "line_strip")]:
-        add("mode_%s.gltf" % name, mode(m), 2, r"no triangles to draw.*all points or lines",
+        add("mode_%s.gltf" % name, mode(m), 2, r"no triangles to draw \(every primitive is skipped: %s is not drawn"
+            % name.upper(),
             "only a %s primitive: nothing to draw" % name.upper())
 
         def beside(doc, data, m=m):
@@ -117,3 +118,11 @@ def geometry_cases(c, base, gltf_bytes, pack_positions):
             doc["meshes"][0]["primitives"].append(prim)
         add("mode_%s_beside_triangles.gltf" % name, beside, 0, "",
             "a %s primitive beside a triangle one (skipped, warned)" % name.upper())
+
+    def no_position_beside(doc, data):  # the spec: a primitive without POSITION SHOULD be skipped
+        nv, data = view(doc, data, pack_positions([(0.0, 0.0, 1.0)] * 4))
+        doc["accessors"].append({"bufferView": nv, "componentType": FLOAT, "count": 4, "type": "VEC3"})
+        doc["meshes"][0]["primitives"].append({"attributes": {"NORMAL": len(doc["accessors"]) - 1}, "indices": 1})
+        return data
+    add("position_missing_beside_triangles.gltf", no_position_beside, 0, "",
+        "a primitive with NORMAL but no POSITION beside a triangle one (skipped, warned)")

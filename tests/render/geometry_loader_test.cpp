@@ -322,8 +322,29 @@ TEST_F(GeometryLoaderTest, ASceneOfOnlyPointsAndLinesIsRefused) {
   const int pos = d.positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
   d.primitive(pos, std::nullopt, kModePoints);
   d.primitive(pos, std::nullopt, kModeLineStrip);
-  EXPECT_NE(error_of(d.g).find("no triangles to draw (its 2 primitive(s) are all points or lines"), std::string::npos)
-      << error_of(d.g);
+  const std::string e = error_of(d.g);
+  EXPECT_NE(e.find("no triangles to draw (every primitive is skipped: "), std::string::npos) << e;
+  EXPECT_NE(e.find("POINTS is not drawn"), std::string::npos) << e;
+  EXPECT_NE(e.find("LINE_STRIP is not drawn"), std::string::npos) << e;
+}
+
+// "When positions are not specified, client implementations SHOULD skip primitive's rendering" (§3.7.2.1).
+TEST_F(GeometryLoaderTest, APrimitiveWithoutPositionIsSkipped) {
+  DocBuilder d;
+  const int pos = d.positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+  d.primitive(pos);
+  d.g.json["meshes"][0]["primitives"].push_back({{"attributes", {{"NORMAL", pos}}}, {"indices", d.indices({0, 1, 2})}});
+  const Scene s = load(d.g);
+  ASSERT_EQ(s.instances.size(), 1u);
+  ASSERT_EQ(s.skipped_primitives.size(), 1u);
+  EXPECT_EQ(s.skipped_primitives[0].reason, "no POSITION attribute");
+  EXPECT_EQ(scene_json(s)["skipped_primitives"][0].at("reason"), "no POSITION attribute");
+  d.g.json["meshes"][0]["primitives"][1]["indices"] = pos;  // its indices are still read: FLOAT is refused
+  EXPECT_NE(error_of(d.g).find("must be an unsigned SCALAR"), std::string::npos) << error_of(d.g);
+  d.g.json["meshes"][0]["primitives"].erase(0);
+  d.g.json["meshes"][0]["primitives"][0].erase("indices");
+  EXPECT_NE(error_of(d.g).find("no triangles to draw (every primitive is skipped: no POSITION attribute)"),
+            std::string::npos);
 }
 
 }  // namespace
