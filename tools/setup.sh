@@ -39,4 +39,17 @@ if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import numpy, matplotlib"
   /usr/bin/python3 -m venv .venv
   .venv/bin/pip install --quiet --disable-pip-version-check -r tools/requirements.txt
 fi
+# The Khronos glTF-Validator, the oracle of ctest validator_oracle (tests/corpus/validator_oracle.py): one pinned
+# version in a project-local, git-ignored folder; the test reads it from there (no network at test time) and is
+# skipped where node or the package is missing.
+validator_version=2.0.0-dev.3.10
+if command -v npm >/dev/null && command -v node >/dev/null; then
+  installed=$(node -p "require('./.cache/gltf-validator/node_modules/gltf-validator/package.json').version" 2>/dev/null || true)
+  if [ "$installed" != "$validator_version" ]; then
+    echo "setup: installing gltf-validator $validator_version into .cache/gltf-validator"
+    npm install --prefix .cache/gltf-validator --no-audit --no-fund --silent "gltf-validator@$validator_version"
+  fi
+else
+  echo "setup: no node/npm: ctest validator_oracle will be skipped"
+fi
 echo "setup: ok"

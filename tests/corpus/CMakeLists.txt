@@ -32,3 +32,16 @@ if(_fcomb_vm_flag)
   target_compile_options(fcomb_asan_keep_modules PRIVATE -fno-sanitize=all)
   target_link_options(fcomb_asan_keep_modules PRIVATE -fno-sanitize=all)
 endif()
+
+# The Khronos glTF-Validator as an oracle (issue 13): every file it reports an error for is refused or accepted by a
+# lenient rule the README lists, every file it passes renders or is refused by a listed limit. Skipped (77) without
+# node or the package tools/setup.sh installs into .cache/gltf-validator; the classifier's own test needs neither.
+add_test(NAME validator_oracle
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/validator_oracle.py $<TARGET_FILE:fcomb>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.py $<TARGET_FILE:fcomb_make_test_scenes>
+                 ${PROJECT_SOURCE_DIR}/assets ${PROJECT_SOURCE_DIR}/README.md
+                 ${PROJECT_SOURCE_DIR}/.cache/gltf-validator/node_modules/gltf-validator)
+set_tests_properties(validator_oracle PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS "vulkan;reliability"
+                     SKIP_RETURN_CODE 77 TIMEOUT 900)
+add_test(NAME validator_oracle_classifier COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/validator_oracle.py --self-test)
+set_tests_properties(validator_oracle_classifier PROPERTIES LABELS reliability)
