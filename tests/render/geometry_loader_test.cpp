@@ -9,6 +9,9 @@
 #include <functional>
 #include <optional>
 
+#include <tiny_gltf.h>
+
+#include "render/gltf_accessor.hpp"
 #include "render/input_error.hpp"
 #include "render/primitive_assembly.hpp"
 #include "render/render_report.hpp"
@@ -345,6 +348,51 @@ TEST_F(GeometryLoaderTest, APrimitiveWithoutPositionIsSkipped) {
   d.g.json["meshes"][0]["primitives"][0].erase("indices");
   EXPECT_NE(error_of(d.g).find("no triangles to draw (every primitive is skipped: no POSITION attribute)"),
             std::string::npos);
+}
+
+// ---- the reader the other attributes use (TEXCOORD, COLOR_0, TANGENT) -----------------------------------------
+
+// A model with one buffer holding `bytes`, one view over all of it and one accessor of `type` / `component`.
+tinygltf::Model one_accessor(const std::vector<uint8_t>& bytes, int type, int component, std::size_t count,
+                             bool normalized) {
+  tinygltf::Model m;
+  m.buffers.emplace_back().data = bytes;
+  tinygltf::BufferView& v = m.bufferViews.emplace_back();
+  v.buffer = 0;
+  v.byteLength = bytes.size();
+  tinygltf::Accessor& a = m.accessors.emplace_back();
+  a.bufferView = 0;
+  a.type = type;
+  a.componentType = component;
+  a.count = count;
+  a.normalized = normalized;
+  return m;
+}
+
+TEST(GltfAccessor, NormalizedIntegersMapAsTheSpecsTable) {
+  // §3.11: UNSIGNED_BYTE c / 255, BYTE max(c / 127, -1), UNSIGNED_SHORT c / 65535.
+  const auto ubyte = one_accessor({0, 255, 51, 102}, TINYGLTF_TYPE_VEC2, kUbyte, 2, true);
+  EXPECT_EQ(accessor_floats(read_accessor(ubyte, 0, "t")), (std::vector<float>{0.0f, 1.0f, 0.2f, 0.4f}));
+  const auto sbyte = one_accessor({0x80, 0x7f, 0x81, 0}, TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_BYTE, 4, true);
+  EXPECT_EQ(accessor_floats(read_accessor(sbyte, 0, "t")), (std::vector<float>{-1.0f, 1.0f, -1.0f, 0.0f}));
+  const auto ushort = one_accessor({0xff, 0xff, 0, 0}, TINYGLTF_TYPE_SCALAR, kUshort, 2, true);
+  EXPECT_EQ(accessor_floats(read_accessor(ushort, 0, "t")), (std::vector<float>{1.0f, 0.0f}));
+  const auto plain = one_accessor({7, 200}, TINYGLTF_TYPE_SCALAR, kUbyte, 2, false);
+  EXPECT_EQ(accessor_floats(read_accessor(plain, 0, "t")), (std::vector<float>{7.0f, 200.0f}));
+  EXPECT_EQ(accessor_uints(read_accessor(plain, 0, "t"), "t"), (std::vector<uint32_t>{7, 200}));
+  const auto floats = one_accessor({0, 0, 128, 63}, TINYGLTF_TYPE_SCALAR, kFloat, 1, false);
+  EXPECT_EQ(accessor_floats(read_accessor(floats, 0, "t")), (std::vector<float>{1.0f}));
+  EXPECT_THROW(accessor_uints(read_accessor(floats, 0, "t"), "t"), InputError);
+}
+
+TEST(GltfAccessor, MatrixColumnsSkipTheirPadding) {
+  // A MAT2 of bytes: each 2-byte column starts on a 4-byte boundary (§3.6.2.4), so 8 bytes per element.
+  const auto m =
+      one_accessor({1, 2, 99, 99, 3, 4, 99, 99, 5, 6, 99, 99, 7, 8, 99, 99}, TINYGLTF_TYPE_MAT2, kUbyte, 2, false);
+  EXPECT_EQ(accessor_uints(read_accessor(m, 0, "t"), "t"), (std::vector<uint32_t>{1, 2, 3, 4, 5, 6, 7, 8}));
+  auto short_view = m;
+  short_view.bufferViews[0].byteLength = 15;  // the second element's padding would run past the view
+  EXPECT_THROW(read_accessor(short_view, 0, "t"), InputError);
 }
 
 }  // namespace
