@@ -85,6 +85,7 @@ add_library(fcomb_render STATIC
   render/heatmap.cpp
   render/contact_sheet.cpp
   render/srgb_encoder.cpp
+  render/tone_mapping.cpp
   render/compare.cpp
 )
 target_include_directories(fcomb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

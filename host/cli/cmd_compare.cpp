@@ -48,6 +48,7 @@ int run(const CompareCliOptions& o) {
     options.heatmap_scale = o.heatmap_scale;
   }
   options.frame = render::frame_options(c);
+  options.display = render::display_transform(c);
   options.shading.source = render::coeff_source(c);
   options.width = c.width;
   options.height = c.height;
@@ -95,7 +96,7 @@ int run(const CompareCliOptions& o) {
   }
 
   for (const render::CompareRun& r : report.runs) {
-    outputs.write(dir / r.image_file, render::encode_image(render::ImageFormat::png, r.image));
+    outputs.write(dir / r.image_file, render::encode_image(render::ImageFormat::png, r.display.image));
     if (r.heatmap) outputs.write(dir / r.heatmap_file, render::encode_png(*r.heatmap));
   }
   outputs.write(dir / report.contact_sheet_file, render::encode_png(report.contact_sheet));

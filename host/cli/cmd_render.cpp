@@ -42,6 +42,7 @@ int run(const RenderCliOptions& o) {
         fmt::format("--model must be one of {}, not '{}'", render::shading_model_names(), o.model));
   }
   const render::FrameOptions frame_options = render::frame_options(c);
+  const render::DisplayTransform display_transform = render::display_transform(c);
   // The image and the --json appear together or not at all; staged now, an unwritable one fails before the work.
   StagedOutputs outputs;
   outputs.protect_input(c.scene);
@@ -96,7 +97,11 @@ int run(const RenderCliOptions& o) {
     return kExitCheckFailed;
   }
   t = Clock::now();
-  outputs.write(o.out, render::encode_image(render::image_format_for(o.out), result.image));
+  // PNG: exposure and tone map, then the shared sRGB encoding. EXR: the linear radiance the metrics see, untouched
+  // (an EXR viewer has its own exposure; a tone-mapped EXR would no longer be radiance).
+  const render::ImageFormat format = render::image_format_for(o.out);
+  const render::DisplayImage display = render::apply_display_transform(result.image, display_transform);
+  outputs.write(o.out, render::encode_image(format, format == render::ImageFormat::png ? display.image : result.image));
   const double write_ms = ms_since(t);
   const std::size_t messages = session.vulkan.validation_messages();
 
@@ -107,6 +112,8 @@ int run(const RenderCliOptions& o) {
     j["output"] = o.out;
     j["device"] = render::device_json(device);
     j["frame"] = render::frame_json(frame, c.width, c.height, samples);
+    j["display"] = render::display_json(display_transform, display);
+    j["display"]["applied_to_output"] = format == render::ImageFormat::png;
     j["source"] = c.source;
     j["normalize"] = c.normalize;
     j["shading"] = render::plan_json(scene, plan);

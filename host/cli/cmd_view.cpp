@@ -15,6 +15,7 @@
 #include "render/cli_options.hpp"
 #include "render/image_output.hpp"
 #include "render/input_error.hpp"
+#include "render/render_report.hpp"
 #include "render/scene_loader.hpp"
 #include "render/shading_plan.hpp"
 #include "render/text.hpp"
@@ -57,6 +58,7 @@ int run(const ViewCliOptions& o) {
   }
   view::ViewerOptions vo;
   vo.frame = render::frame_options(c);
+  vo.display = render::display_transform(c);
   vo.shading.default_model = *model;
   vo.shading.force_model = o.model_opt->count() > 0;
   vo.shading.source = render::coeff_source(c);
@@ -108,6 +110,7 @@ int run(const ViewCliOptions& o) {
     j["samples"] = static_cast<uint32_t>(vo.samples);
     j["model"] = result.model;
     j["shininess"] = result.shininess;
+    j["display"] = render::display_json(vo.display);
     j["timings_ms"] = {{"first_frame", result.first_frame_ms},
                        {"mean_frame", result.mean_frame_ms},
                        {"mean_render_submit_readback", result.mean_render_ms}};

@@ -26,6 +26,11 @@ void add_common_options(CLI::App& sub, CommonCliOptions& o) {
       sub.add_option("--light-intensity", o.light_intensity,
                      "intensity of the --light-dir or default light (default pi); scales the file's lights otherwise");
   sub.add_option("--ambient", o.ambient, "constant ambient radiance times base colour (default 0.03)");
+  sub.add_option("--exposure", o.exposure,
+                 "exposure in stops: PNG and on-screen radiance times 2^EV before the tone map (default 0, "
+                 "within +-20; EXR and metrics stay linear)");
+  sub.add_option("--tonemap", o.tonemap,
+                 "tone map for PNG and the screen: pbr-neutral (Khronos PBR Neutral, default) or none (clip at 1)");
   sub.add_option("--camera-eye", o.camera_eye, "x,y,z: camera position, replacing the file's camera");
   sub.add_option("--camera-target", o.camera_target, "x,y,z: point looked at (default: the scene's centre)");
   o.fov_opt = sub.add_option("--fov", o.fov, "vertical field of view in degrees (default: the file's, else 45)");
@@ -82,6 +87,19 @@ std::optional<uint32_t> requested_samples(const CommonCliOptions& o) {
 std::optional<double> shininess_override(const CommonCliOptions& o) {
   if (o.shininess_opt->count() == 0) return std::nullopt;
   return o.shininess;
+}
+
+DisplayTransform display_transform(const CommonCliOptions& o) {
+  DisplayTransform t;
+  if (!(std::isfinite(o.exposure) && std::abs(o.exposure) <= kMaxExposureStops)) {
+    throw InputError(fmt::format("--exposure must be a number of stops in [{0:g}, {1:g}], not {2}", -kMaxExposureStops,
+                                 kMaxExposureStops, o.exposure));
+  }
+  t.exposure_ev = o.exposure;
+  const auto tone_map = parse_tone_map(o.tonemap);
+  if (!tone_map) throw InputError(fmt::format("--tonemap must be one of {}, not '{}'", tone_map_names(), o.tonemap));
+  t.tone_map = *tone_map;
+  return t;
 }
 
 }  // namespace fcomb::render

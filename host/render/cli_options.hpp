@@ -9,6 +9,7 @@
 
 #include "models/coeff_source.hpp"
 #include "render/frame_setup.hpp"
+#include "render/tone_mapping.hpp"
 
 namespace fcomb::render {
 
@@ -27,6 +28,8 @@ struct CommonCliOptions {
   double light_intensity = 0.0;
   double fov = 0.0;
   double ambient = kDefaultAmbient;
+  double exposure = 0.0;
+  std::string tonemap = to_string(kDefaultToneMap);
   bool normalize = false;
   bool validation = false;
   bool verbose = false;
@@ -44,6 +47,8 @@ FrameOptions frame_options(const CommonCliOptions& o);
 CoeffSource coeff_source(const CommonCliOptions& o);
 std::optional<uint32_t> requested_samples(const CommonCliOptions& o);
 std::optional<double> shininess_override(const CommonCliOptions& o);
+// --exposure (finite, within +-kMaxExposureStops) and --tonemap; InputError naming the option otherwise.
+DisplayTransform display_transform(const CommonCliOptions& o);
 
 // "x,y,z" with three finite numbers; InputError naming `option` otherwise.
 glm::dvec3 parse_vec3(const std::string& text, const char* option);

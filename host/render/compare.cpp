@@ -42,7 +42,7 @@ std::vector<CompareRun> plan_comparison(const Scene& scene, const CompareOptions
     shading.default_model = m;
     shading.force_model = true;
     shading.fallback_to_exact = true;  // f_kub has no paper_fit: compare it with its exact coefficients
-    runs.push_back({m, plan_shading(scene, shading), {}, {}, {}, {}, {}, {}});
+    runs.push_back({m, plan_shading(scene, shading), {}, {}, {}, {}, {}, {}, {}});
   }
   return runs;
 }
@@ -74,7 +74,9 @@ CompareReport run_comparison(const vk::Device& device, VkSampleCountFlagBits sam
   const FloatImage& ref = reference.image;
   double scale = 0.0;
   for (CompareRun& r : report.runs) {
+    // Linear values: an error inside a highlight above 1 is measured, whatever the display does with it.
     r.metrics = compare_images(r.image, ref);
+    r.display = apply_display_transform(r.image, options.display);
     scale = std::max(scale, r.metrics.max_abs);
   }
   if (options.heatmap_scale) scale = *options.heatmap_scale;
@@ -84,7 +86,7 @@ CompareReport run_comparison(const vk::Device& device, VkSampleCountFlagBits sam
   std::vector<SheetColumn> columns;
   for (CompareRun& r : report.runs) {
     r.image_file = fmt::format("{}_{}.png", scene.name, r.model.name);
-    SheetColumn col{fmt::format("{} {}", r.model.name, n_label(r.plan)), r.image, std::nullopt, ""};
+    SheetColumn col{fmt::format("{} {}", r.model.name, n_label(r.plan)), r.display.image, std::nullopt, ""};
     if (!(r.model == reference.model)) {
       const auto diff = max_channel_difference(r.image, ref);
       r.heatmap =
@@ -104,18 +106,20 @@ CompareReport run_comparison(const vk::Device& device, VkSampleCountFlagBits sam
   report.scene["path"] = options.scene_path;
   report.device = device_json(device);
   report.frame = frame_json(frame, options.width, options.height, samples);
+  report.display = display_json(options.display);
   return report;
 }
 
 std::string compare_table(const CompareReport& report) {
   std::string table =
-      "| model | n | source | max abs | mean abs | RMSE | PSNR (dB) | pixels > 1/255 |\n"
-      "|---|---|---|---|---|---|---|---|\n";
+      "| model | n | source | max abs | mean abs | RMSE | PSNR (dB) | pixels > 1/255 | PNG clipped |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   for (const CompareRun& r : report.runs) {
     const auto& m = r.metrics;
-    table += fmt::format("| {} | {} | {} | {:.4g} | {:.4g} | {:.4g} | {} | {:.2f} % |\n", r.model.name,
-                         n_label(r.plan).substr(2), to_string(r.plan.sets.front().source), m.max_abs, m.mean_abs,
-                         m.rmse, psnr_text(m.psnr_db), 100.0 * m.pixels_over_1_255);
+    table +=
+        fmt::format("| {} | {} | {} | {:.4g} | {:.4g} | {:.4g} | {} | {:.2f} % | {:.2f} % |\n", r.model.name,
+                    n_label(r.plan).substr(2), to_string(r.plan.sets.front().source), m.max_abs, m.mean_abs, m.rmse,
+                    psnr_text(m.psnr_db), 100.0 * m.pixels_over_1_255, 100.0 * r.display.clipped_fraction());
   }
   return table;
 }
@@ -136,6 +140,8 @@ nlohmann::json to_json(const CompareReport& report) {
                   {"rmse", m.rmse},
                   {"psnr_db", m.psnr_db ? nlohmann::json(*m.psnr_db) : nlohmann::json(nullptr)},
                   {"pixels_over_1_255", m.pixels_over_1_255},
+                  {"clipped_fraction", r.display.clipped_fraction()},
+                  {"exposed_over_1_fraction", r.display.exposed_over_1_fraction()},
                   {"render_ms", r.timings.submit_ms},
                   {"render_gpu_ms", r.timings.gpu_ms < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.timings.gpu_ms)},
                   {"pipeline_ms", r.timings.pipelines_ms}});
@@ -144,17 +150,22 @@ nlohmann::json to_json(const CompareReport& report) {
   j["scene"] = report.scene;
   j["reference"] = kCompareReference;
   j["definitions"] = {
-      {"values", "linear-light RGB clamped to [0, 1], every pixel, three channels, before sRGB encoding"},
+      {"values",
+       "linear-light RGB as rendered (not clamped; before exposure and tone map), every pixel, three channels"},
       {"max_abs", "max |model - blinn_phong|"},
       {"mean_abs", "mean |model - blinn_phong|"},
       {"rmse", "sqrt(mean (model - blinn_phong)^2)"},
-      {"psnr_db", "10 log10(1 / MSE), peak 1; null = infinite (identical images)"},
+      {"psnr_db", "10 log10(1 / MSE), peak 1 (values may exceed it); null = infinite (identical images)"},
       {"pixels_over_1_255", "fraction of pixels whose largest channel difference exceeds 1/255"},
-      {"heatmap", "per pixel max over RGB of |difference|, inferno ramp from 0 to heatmap_scale (saturating)"}};
+      {"heatmap", "per pixel max over RGB of |difference|, inferno ramp from 0 to heatmap_scale (saturating)"},
+      {"clipped_fraction",
+       "fraction of the model's PNG pixels with any channel > 1 after exposure and tone map, before 8-bit encoding"},
+      {"exposed_over_1_fraction", "fraction with any channel > 1 after exposure, before the tone map"}};
   j["heatmap_scale"] = report.heatmap_scale;
   j["contact_sheet"] = report.contact_sheet_file;
   j["device"] = report.device;
   j["frame"] = report.frame;
+  j["display"] = report.display;
   j["models"] = jm;
   j["pipelines"] = report.pipelines;
   return j;

@@ -18,6 +18,7 @@
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
 #include "render/shading_plan.hpp"
+#include "render/tone_mapping.hpp"
 
 namespace fcomb::render {
 
@@ -28,6 +29,7 @@ struct CompareOptions {
   std::vector<ShadingModel> models;  // duplicates dropped; the reference is put first
   ShadingOptions shading;            // every field but the model: source, shininess, normalize
   FrameOptions frame;
+  DisplayTransform display;  // for the PNGs and the contact sheet only; metrics and heatmaps are on linear values
   uint32_t width = 0, height = 0;
   std::optional<double> heatmap_scale;  // the top of the heatmap ramp; default the largest max abs difference
   std::string scene_path;               // as given, for the JSON
@@ -36,7 +38,8 @@ struct CompareOptions {
 struct CompareRun {
   ShadingModel model;
   ShadingPlan plan;
-  FloatImage image;  // linear
+  FloatImage image;      // linear: what the metrics and heatmaps compare
+  DisplayImage display;  // exposed and tone-mapped: the PNG and the contact sheet tile
   RenderTimings timings;
   ImageMetrics metrics;              // against the reference
   std::string image_file;            // "<scene>_<model>.png"
@@ -58,9 +61,9 @@ struct CompareReport {
   std::optional<NonFiniteRender> non_finite;
   double heatmap_scale = 0.0;
   Rgb8Image contact_sheet;
-  std::string contact_sheet_file;       // "<scene>_contact_sheet.png"
-  std::vector<std::string> pipelines;   // the pipelines built, ascending GLSL id
-  nlohmann::json scene, device, frame;  // render_report's descriptions
+  std::string contact_sheet_file;                // "<scene>_contact_sheet.png"
+  std::vector<std::string> pipelines;            // the pipelines built, ascending GLSL id
+  nlohmann::json scene, device, frame, display;  // render_report's descriptions
 };
 
 struct CompareProgress {

@@ -55,8 +55,8 @@ nlohmann::json frame_json(const PreparedFrame& f, uint32_t width, uint32_t heigh
           {"height", height},
           {"samples", static_cast<uint32_t>(samples)},
           {"color_pipeline",
-           "RGBA32F linear render target; PNG: clamp to [0,1], sRGB-encode on the host, 8 bit; "
-           "EXR: 32-bit float linear"},
+           "RGBA32F linear render target; PNG: exposure and tone map (see display), clamp to [0,1], sRGB-encode "
+           "on the host, 8 bit; EXR: 32-bit float linear radiance, no exposure or tone map"},
           {"camera",
            {{"origin", v.origin},
             {"eye", vec3(v.eye)},
@@ -102,6 +102,18 @@ nlohmann::json device_json(const vk::Device& device) {
           {"driver", vk::driver_id_name(i.driver_id)},
           {"driver_info", i.driver_info},
           {"api_version", vk::version_string(device.api_version())}};
+}
+
+nlohmann::json display_json(const DisplayTransform& t) {
+  return {{"exposure_ev", t.exposure_ev}, {"exposure_scale", t.scale()}, {"tonemap", to_string(t.tone_map)}};
+}
+
+nlohmann::json display_json(const DisplayTransform& t, const DisplayImage& image) {
+  nlohmann::json j = display_json(t);
+  j["clipped_pixels"] = image.clipped;
+  j["clipped_fraction"] = image.clipped_fraction();
+  j["exposed_over_1_fraction"] = image.exposed_over_1_fraction();
+  return j;
 }
 
 std::string describe_plan(const Scene& scene, const ShadingPlan& plan) {

@@ -109,7 +109,7 @@ ViewerResult run_viewer(Window& window, const vk::Device& device, const vk::Surf
     frame_options.camera = camera.overrides();
     const render::PreparedFrame frame = render::prepare_frame(scene, frame_options);
     const render::RenderOutput out = renderer->render(frame.settings, state.plan());
-    render::Rgb8Image image = encoder.encode(out.image);
+    render::Rgb8Image image = encoder.encode(render::apply_display_transform(out.image, o.display).image);
     if (o.overlay) {
       const std::string ms = last_frame_ms < 0.0 ? std::string("-") : fmt::format("{:.1f}", last_frame_ms);
       draw_overlay(image, {fmt::format("{}  {}", state.model_label(), state.shininess_label()),

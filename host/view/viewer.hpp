@@ -1,5 +1,6 @@
 // The viewer's frame loop: input -> (camera, model, n) -> the offscreen Renderer (the same one `fcomb render` uses,
-// same shading, same 4x MSAA resolve) -> host sRGB encoding exactly as the PNG writer does -> overlay -> present.
+// same shading, same 4x MSAA resolve) -> exposure and tone map and host sRGB encoding exactly as the PNG writer does
+// -> overlay -> present.
 // Draws only when something changed (input, resize, expose), except with a frame budget (--frames), when it draws
 // continuously so the frame time is measured back to back.
 #pragma once
@@ -14,14 +15,16 @@
 #include "render/image_output.hpp"
 #include "render/scene.hpp"
 #include "render/shading_plan.hpp"
+#include "render/tone_mapping.hpp"
 #include "view/window.hpp"
 
 namespace fcomb::view {
 
 struct ViewerOptions {
-  std::string scene_label;         // the title's scene name
-  render::FrameOptions frame;      // initial size, camera, light, ambient
-  render::ShadingOptions shading;  // as `render` would plan it
+  std::string scene_label;           // the title's scene name
+  render::FrameOptions frame;        // initial size, camera, light, ambient
+  render::ShadingOptions shading;    // as `render` would plan it
+  render::DisplayTransform display;  // exposure and tone map, as `render` applies them to its PNG
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
   uint64_t frames = 0;  // 0: until the window closes or Esc / Q
   bool overlay = true;

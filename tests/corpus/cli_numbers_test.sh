@@ -105,6 +105,21 @@ expect 2 "ambient" "render --ambient 1e39" -- "${r[@]}" "${small[@]}" --ambient 
 expect 2 "radiance" "render --light-intensity 1e39" -- "${r[@]}" "${small[@]}" --light-intensity 1e39
 expect 2 "radiance" "render --light-intensity 1e10" -- "${r[@]}" "${small[@]}" --light-intensity 1e10
 expect 0 "" "render --light-intensity 1e8" -- "${r[@]}" "${small[@]}" --light-intensity 1e8
+# Exposure in stops within [-20, 20] and a known tone map; the display transform is host-side, so these fail
+# before the device is opened.
+expect 0 "" "render --exposure -20 --tonemap none" -- "${r[@]}" "${small[@]}" --exposure -20 --tonemap none
+expect 0 "" "render --exposure 20 --tonemap pbr-neutral" -- "${r[@]}" "${small[@]}" --exposure 20 --tonemap pbr-neutral
+expect 2 "exposure" "render --exposure nan" -- "${r[@]}" "${small[@]}" --exposure nan
+expect 2 "exposure" "render --exposure inf" -- "${r[@]}" "${small[@]}" --exposure inf
+expect 2 "exposure" "render --exposure -inf" -- "${r[@]}" "${small[@]}" --exposure -inf
+expect 2 "exposure" "render --exposure 20.5" -- "${r[@]}" "${small[@]}" --exposure 20.5
+expect 2 "exposure" "render --exposure -21" -- "${r[@]}" "${small[@]}" --exposure -21
+expect 2 "exposure|convert|number|valid" "render --exposure 1e999" -- "${r[@]}" "${small[@]}" --exposure 1e999
+expect 2 "exposure|convert|number|valid" "render --exposure bright" -- "${r[@]}" "${small[@]}" --exposure bright
+expect 2 "exposure|argument|expected|missing" "render --exposure without value" -- "${r[@]}" "${small[@]}" --exposure
+expect 2 "tonemap.*aces" "render --tonemap aces" -- "${r[@]}" "${small[@]}" --tonemap aces
+expect 2 "tonemap" "render --tonemap ''" -- "${r[@]}" "${small[@]}" --tonemap ''
+expect 2 "tonemap" "render --tonemap PBR-Neutral (names are exact)" -- "${r[@]}" "${small[@]}" --tonemap PBR-Neutral
 expect 2 "light-dir" "render --light-dir nan,0,1" -- "${r[@]}" "${small[@]}" --light-dir nan,0,1
 expect 2 "light-dir" "render --light-dir 1,2,3,4" -- "${r[@]}" "${small[@]}" --light-dir 1,2,3,4
 expect 2 "light-dir" "render --light-dir 1e999,0,0" -- "${r[@]}" "${small[@]}" --light-dir 1e999,0,0
@@ -136,6 +151,9 @@ expect 2 "device|nope|match" "compare --device nope" -- "${c[@]}" --device nope
 expect 2 "json|write|directory|cannot|No such" "compare --json unwritable" -- "${c[@]}" --json /proc/fcomb/x.json
 expect 2 "bogus|extra|not expected|unknown|following" "compare unknown option" -- "${c[@]}" --bogus
 expect 2 "shininess|\[1, 10000\]|n must" "compare --shininess nan" -- "${c[@]}" --shininess nan
+expect 2 "exposure" "compare --exposure nan" -- "${c[@]}" --exposure nan
+expect 2 "exposure" "compare --exposure 1000" -- "${c[@]}" --exposure 1000
+expect 2 "tonemap" "compare --tonemap filmic" -- "${c[@]}" --tonemap filmic
 
 # ---- conform -----------------------------------------------------------------------------------------------------
 expect 2 "cosines|2\^26" "conform --cosines 0" -- conform --cosines 0

@@ -14,8 +14,10 @@ add_executable(fcomb_render_tests
   scene_loader_test.cpp
   gltf_json_bounds_test.cpp
   image_tools_test.cpp
+  tone_mapping_test.cpp
+  highlight_metrics_test.cpp
 )
-target_link_libraries(fcomb_render_tests PRIVATE fcomb_render fcomb_render_test_scenes GTest::gtest_main)
+target_link_libraries(fcomb_render_tests PRIVATE fcomb_render fcomb_render_cli fcomb_render_test_scenes GTest::gtest_main)
 target_include_directories(fcomb_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # lavapipe_fixture.hpp
 fcomb_discover_vulkan_tests(fcomb_render_tests PREFIX "render." TIMEOUT 300)
 
@@ -23,3 +25,10 @@ fcomb_discover_vulkan_tests(fcomb_render_tests PREFIX "render." TIMEOUT 300)
 add_test(NAME render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:fcomb>
                                  $<TARGET_FILE:fcomb_make_test_scenes> ${PROJECT_SOURCE_DIR}/assets)
 set_tests_properties(render_cli PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300)
+
+# The default exposure and tone map keep the bundled scenes and a white box from clipping; the clipped shares
+# without a tone map are docs/rendering.md's table.
+add_test(NAME render_clipping COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clipping_test.sh $<TARGET_FILE:fcomb>
+                                      ${PROJECT_SOURCE_DIR}/assets ${PROJECT_SOURCE_DIR}/docs/rendering.md
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/make_white_box.py)
+set_tests_properties(render_clipping PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300)

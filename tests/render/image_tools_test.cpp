@@ -29,16 +29,34 @@ TEST(ImageMetrics, KnownDifferences) {
   EXPECT_NEAR(m.rmse, std::sqrt(0.01 / 24.0), 1e-7);
   EXPECT_NEAR(*m.psnr_db, 10.0 * std::log10(24.0 / 0.01), 1e-4);
   EXPECT_NEAR(m.pixels_over_1_255, 1.0 / 8.0, 1e-12);
-  b.at(0, 0)[1] = 5.0f;  // clamped to 1 before differencing
-  EXPECT_NEAR(compare_images(a, b).max_abs, 0.5, 1e-6);
-  b.at(0, 0)[1] = std::nanf("");  // NaN counts as 0
-  EXPECT_NEAR(compare_images(a, b).max_abs, 0.5, 1e-6);
+  b.at(0, 0)[1] = 5.0f;  // linear values: not clamped to 1 before differencing (they were before tone mapping)
+  EXPECT_NEAR(compare_images(a, b).max_abs, 4.5, 1e-6);
   const std::vector<float> d = max_channel_difference(a, b);
   ASSERT_EQ(d.size(), 8u);
-  EXPECT_NEAR(d[0], 0.5f, 1e-7);
+  EXPECT_NEAR(d[0], 4.5f, 1e-6);
   EXPECT_NEAR(d[1 * 4 + 1], 0.1f, 1e-6);
   EXPECT_EQ(d[2], 0.0f);  // alpha only
   EXPECT_THROW(compare_images(a, FloatImage(3, 2)), std::invalid_argument);
+  b.at(0, 0)[1] = std::nanf("");  // NaN has no difference: refused, not counted as 0 as the clamp did
+  EXPECT_THROW(compare_images(a, b), std::invalid_argument);
+  EXPECT_THROW(max_channel_difference(a, b), std::invalid_argument);
+}
+
+// Two highlights above 1 that differ: a clamp to [0, 1] made them equal; the linear metrics see the difference.
+TEST(ImageMetrics, HighlightsAboveOneAreCompared) {
+  FloatImage a(2, 2, 0.5f);
+  FloatImage b = a;
+  for (int k = 0; k < 3; ++k) {
+    a.at(1, 0)[k] = 1.6f;
+    b.at(1, 0)[k] = 1.2f;
+  }
+  const ImageMetrics m = compare_images(a, b);
+  EXPECT_NEAR(m.max_abs, 0.4, 1e-6);
+  EXPECT_NEAR(m.mean_abs, 0.4 * 3 / 12.0, 1e-7);
+  EXPECT_NEAR(m.pixels_over_1_255, 0.25, 1e-12);
+  EXPECT_NEAR(max_channel_difference(a, b)[1], 0.4f, 1e-6);
+  // PSNR keeps peak 1 whatever the images' largest value (OpenImageIO's own takes that value, 1.6, as the peak).
+  EXPECT_NEAR(*m.psnr_db, 10.0 * std::log10(12.0 / (3 * 0.4 * 0.4)), 1e-4);
 }
 
 TEST(Srgb, EncodesTheStandardCurve) {

@@ -42,10 +42,23 @@ assert [p['model'] for p in j['shading']['pipelines']] == ['f_comb'], j['shading
 assert j['frame']['samples'] == 4 and j['frame']['width'] == 96
 assert j['frame']['camera']['origin'].startswith('file camera')
 assert j['timings_ms']['total'] > 0
+d = j['display']
+assert d['tonemap'] == 'pbr-neutral' and d['exposure_ev'] == 0 and d['exposure_scale'] == 1, d
+assert d['clipped_pixels'] == 0 and d['clipped_fraction'] == 0 and d['applied_to_output'] is True, d
+assert 0 <= d['exposed_over_1_fraction'] <= 1, d
 " || fail "render JSON"
 expect 0 "render glb exr" -- render "$s/sphere.glb" --out "$tmp/a.exr" "${small[@]}" --samples 1 --model phong
 expect 0 "exr twice" -- render "$s/sphere.glb" --out "$tmp/b.exr" "${small[@]}" --samples 1 --model phong
 cmp -s "$tmp/a.exr" "$tmp/b.exr" || fail "two EXR renders differ byte for byte"
+# EXR is the linear radiance the metrics see: exposure and tone map are for PNG and the screen only.
+expect 0 "exr with exposure" -- render "$s/sphere.glb" --out "$tmp/c.exr" "${small[@]}" --samples 1 --model phong \
+  --exposure 3 --tonemap none --json "$tmp/c.json"
+cmp -s "$tmp/a.exr" "$tmp/c.exr" || fail "--exposure changed the EXR"
+python3 -c "
+import json
+d = json.load(open('$tmp/c.json'))['display']
+assert d['applied_to_output'] is False and d['exposure_scale'] == 8 and d['tonemap'] == 'none', d
+" || fail "EXR render JSON display"
 expect 0 "no normals, no light, no camera" -- render "$s/nonormals.gltf" --out "$tmp/n.png" "${small[@]}" --verbose
 expect 0 "options" -- render "$s/sphere.gltf" --out "$tmp/o.png" "${small[@]}" --model f_comb_fit --shininess 40 \
   --light-dir 0,1,1 --light-intensity 2 --camera-eye 0,1,5 --camera-target 0,0,0 --fov 30 --source paper_fit
@@ -92,6 +105,8 @@ assert m['f_kv']['max_abs'] > m['f_comb']['max_abs'] > 0, (m['f_kv']['max_abs'],
 assert m['f_comb']['n'] == [5.0, 36.0, 80.0, 256.0], m['f_comb']['n']
 assert j['validation_messages'] == 0
 assert sorted(j['pipelines']) == sorted(m), j['pipelines']
+assert j['display']['tonemap'] == 'pbr-neutral' and j['display']['exposure_ev'] == 0, j['display']
+assert all(r['clipped_fraction'] == 0 and 0 <= r['exposed_over_1_fraction'] <= 1 for r in m.values()), m
 " || fail "compare spheres_metrics.json"
 expect 0 "compare without the reference listed" -- compare "$s/sphere.gltf" --out "$tmp/cmp2" --models f_comb,schlick \
   --width 64 --height 64 --source paper_fit

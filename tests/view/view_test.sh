@@ -74,6 +74,15 @@ same "$tmp/shot_overlay.png" "$tmp/ref.png" $band "read-back with overlay differ
 if "$image_diff" "$tmp/shot_overlay.png" "$tmp/ref.png" --expect-different >/dev/null; then pass; else
   fail "the overlay drew nothing"; fi
 
+# Exposure and tone map reach the screen as they reach render's PNG (and change it: not the default image).
+expect 0 "render --exposure 1 --tonemap none" -- "$fcomb" render "$scene" --out "$tmp/ref_ev.png" "${common[@]}" \
+  --exposure 1 --tonemap none
+expect 0 "view --exposure 1 --tonemap none" -- "$fcomb" view "$scene" "${common[@]}" --frames 1 --no-overlay \
+  --exposure 1 --tonemap none --screenshot "$tmp/shot_ev.png"
+same "$tmp/shot_ev.png" "$tmp/ref_ev.png" 0 "view with --exposure 1 --tonemap none differs from fcomb render's"
+if "$image_diff" "$tmp/shot_ev.png" "$tmp/ref.png" --expect-different >/dev/null; then pass; else
+  fail "--exposure 1 --tonemap none changed nothing on screen"; fi
+
 # --- 2./3. the live window: X server screenshots and real input ----------------------------------------------------
 mark=0
 act() {  # act XDOTOOL-ARGS...: remember where the log is, then send the input
@@ -171,6 +180,8 @@ expect 2 "missing scene" -- "$fcomb" view "$tmp/missing.gltf" --frames 1
 expect 2 "bad frames" -- "$fcomb" view "$scene" --frames abc
 expect 2 "zero width" -- "$fcomb" view "$scene" --frames 1 --width 0
 expect 2 "bad shininess" -- "$fcomb" view "$scene" --frames 1 --shininess 0
+expect 2 "bad exposure" -- "$fcomb" view "$scene" --frames 1 --exposure nan
+expect 2 "bad tonemap" -- "$fcomb" view "$scene" --frames 1 --tonemap aces
 expect 0 "help" -- "$fcomb" view --help
 grep -q 'Up / Down' "$tmp/out" && pass || fail "--help lacks the key list"
 [ -e "$tmp/x.exr" ] && fail "a refused screenshot was written"
