@@ -18,7 +18,8 @@ namespace fcomb::render {
 enum class ToneMap { none, pbr_neutral };
 
 // The default keeps the bundled scenes and a white box under the default light from clipping: with `none` they clip
-// 0.018-0.77 % and 22.5 % of their pixels at 512x384 (docs/rendering.md section 4, held by tests/render/clipping_test.sh).
+// 0.018-0.77 % and 22.5 % of their pixels at 512x384 (docs/rendering.md section 4, held by
+// tests/render/clipping_test.sh).
 inline constexpr ToneMap kDefaultToneMap = ToneMap::pbr_neutral;
 // |EV| beyond this is a mistake, not a look: 2^20 is a millionfold, and it keeps every exposed radiance finite
 // in float (kMaxRadiance 1e9 times 2^20 is about 1e15).
@@ -47,8 +48,8 @@ struct DisplayTransform {
 
 // The image for display, and what the transform did to it.
 struct DisplayImage {
-  FloatImage image;              // RGB transformed, alpha as given
-  std::size_t clipped = 0;       // pixels with any channel > 1 after the transform: what the 8-bit encoding clips
+  FloatImage image;                // RGB transformed, alpha as given
+  std::size_t clipped = 0;         // pixels with any channel > 1 after the transform: what the 8-bit encoding clips
   std::size_t exposed_over_1 = 0;  // pixels with any channel > 1 after exposure, before the tone map
   double clipped_fraction() const;
   double exposed_over_1_fraction() const;

@@ -25,13 +25,14 @@ TEST_F(HighlightMetricsTest, ErrorAboveOneIsMeasured) {
   options.models = {*parse_shading_model("blinn_phong"), *parse_shading_model("f_kv")};
   options.width = options.height = options.frame.width = options.frame.height = 96;
   options.display = {0.0, ToneMap::none};
-  const CompareReport report = run_comparison(*device_, VK_SAMPLE_COUNT_4_BIT, scene,
-                                              plan_comparison(scene, options), options);
+  const CompareReport report =
+      run_comparison(*device_, VK_SAMPLE_COUNT_4_BIT, scene, plan_comparison(scene, options), options);
   ASSERT_FALSE(report.non_finite.has_value());
   ASSERT_EQ(report.runs.size(), 2u);
   const FloatImage& ref = report.runs[0].image;
   const FloatImage& kv = report.runs[1].image;
-  ASSERT_GT(count_pixels_over_1(ref), 0u) << "the white sphere's highlight must exceed 1 for this test to mean anything";
+  ASSERT_GT(count_pixels_over_1(ref), 0u)
+      << "the white sphere's highlight must exceed 1 for this test to mean anything";
 
   // The measures computed here from the linear values, and from values clamped to [0, 1] (the old definition).
   double linear_sum = 0.0, clamped_sum = 0.0, inside_max = 0.0;

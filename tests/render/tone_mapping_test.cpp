@@ -25,7 +25,7 @@ TEST(PbrNeutral, KnownPoints) {
   expect_rgb(pbr_neutral(glm::dvec3(0.0)), glm::dvec3(0.0));
   expect_rgb(pbr_neutral(glm::dvec3(0.05)), glm::dvec3(0.05 * 0.05 / 0.16));  // toe: v^2 / (4 F90) = 0.015625
   expect_rgb(pbr_neutral(glm::dvec3(0.5)), glm::dvec3(0.46));
-  expect_rgb(pbr_neutral(glm::dvec3(0.8)), glm::dvec3(0.76));         // p = Ks exactly: the last uncompressed value
+  expect_rgb(pbr_neutral(glm::dvec3(0.8)), glm::dvec3(0.76));           // p = Ks exactly: the last uncompressed value
   expect_rgb(pbr_neutral(glm::dvec3(1.0)), glm::dvec3(239.0 / 275.0));  // 1 - 0.0576 / 0.44
   expect_rgb(pbr_neutral(glm::dvec3(2.0)), glm::dvec3(0.96));           // 1 - 0.0576 / 1.44
   expect_rgb(pbr_neutral(glm::dvec3(10.0)), glm::dvec3(1.0 - 0.0576 / 9.44));
