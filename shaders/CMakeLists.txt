@@ -25,7 +25,7 @@ set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_spirv.cpp)
 add_custom_command(
   OUTPUT ${embedded}
   COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${embedded}" "-DINPUTS=${FCOMB_EMBEDDED_SPV}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedSpirv.cmake
-  DEPENDS ${FCOMB_EMBEDDED_SPV} ${PROJECT_SOURCE_DIR}/cmake/EmbedSpirv.cmake
+  DEPENDS ${FCOMB_EMBEDDED_SPV} ${PROJECT_SOURCE_DIR}/cmake/EmbedSpirv.cmake ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   COMMENT "embedding SPIR-V kernels"
   VERBATIM
 )

@@ -1,15 +1,36 @@
 // Error-budget selection: the cheapest model within the budget, by cost; never one over the budget.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
+
+#include <nlohmann/json.hpp>
 
 #include "analysis/error_budget.hpp"
-#include "analysis/error_metrics.hpp"
+#include "models/catalogue.hpp"
 #include "models/domain.hpp"
 
 namespace fcomb {
 namespace {
+
+// max |F - c^n| by brute force, independent of the selector's measure_error (its c grid, its junction and cut
+// points): 400 001 points uniform in u = n (1 - c) over the lobe, u in [0, min(n, 30)] (c^n < 1e-13 beyond), and
+// 20 001 uniform in c for the far tail, against std::pow. Being a grid it can only underestimate the true maximum
+// (by at most ~1e-4 here, the step times the error's slope).
+double dense_max_abs(Model model, double n) {
+  if (model == Model::blinn_phong) return 0.0;
+  const ModelInstance m(model, n);
+  double worst = 0.0;
+  auto at = [&](double c) { worst = std::max(worst, std::abs(m(c) - std::pow(c, n))); };
+  const double span = std::min(n, 30.0);
+  constexpr int kLobe = 400000, kTail = 20000;
+  for (int i = 0; i <= kLobe; ++i) at(1.0 - span * i / kLobe / n);
+  for (int i = 0; i <= kTail; ++i) at(static_cast<double>(i) / kTail);
+  return worst;
+}
 
 TEST(ErrorBudget, PicksTheCheapestModelWithinTheBudget) {
   const auto costs = default_model_costs();
@@ -17,15 +38,19 @@ TEST(ErrorBudget, PicksTheCheapestModelWithinTheBudget) {
   EXPECT_EQ(cheapest_within_budget(0.3, 80.0, costs).model, Model::f_kv);
   EXPECT_EQ(cheapest_within_budget(1e-6, 80.0, costs).model, Model::blinn_phong);
   for (double n : {1.0, 5.0, 36.0, 80.0, 256.0, 1000.0, 10000.0}) {
+    std::map<Model, double> dense;
+    for (const ModelCost& mc : costs) dense[mc.model] = dense_max_abs(mc.model, n);
     for (double budget : {0.2, 0.05, 0.01, 0.004, 0.001}) {
       const BudgetChoice c = cheapest_within_budget(budget, n, costs);
       EXPECT_LE(c.max_error, budget) << n << " " << budget;
-      // No qualifying model is cheaper than the choice.
+      // The choice is within the budget by the independent measure too ...
+      EXPECT_LE(dense[c.model], budget) << to_string(c.model) << " n=" << n << " budget=" << budget;
+      // ... and no cheaper model is: each is over the budget by the independent measure, up to the grid's
+      // underestimate (2 % of the budget).
       for (const ModelCost& mc : costs) {
-        const double err =
-            mc.model == Model::blinn_phong ? 0.0 : measure_error(ModelInstance(mc.model, n), epicenter_u(n)).max_abs;
-        if (err <= budget) {
-          EXPECT_GE(mc.cost, c.cost) << to_string(mc.model) << " n=" << n << " budget=" << budget;
+        if (mc.cost < c.cost) {
+          EXPECT_GT(dense[mc.model], 0.98 * budget)
+              << to_string(mc.model) << " is cheaper and within budget: n=" << n << " budget=" << budget;
         }
       }
     }
@@ -42,6 +67,40 @@ TEST(ErrorBudget, BadInputIsADomainError) {
   const std::string bad = testing::TempDir() + "/not_bench.json";
   std::ofstream(bad) << R"({"throughput": 3})";
   EXPECT_THROW(model_costs_from_bench(bad), DomainError);
+}
+
+// The defaults are the committed benchmark's numbers (embedded at build time), not a copy that can drift: each
+// catalogue budget candidate appears once, with exactly the coherent median report/data/bench.json holds.
+TEST(ErrorBudget, DefaultCostsAreTheCommittedBenchmark) {
+  const auto defaults = default_model_costs();
+  const auto committed = model_costs_from_bench(FCOMB_REPORT_BENCH_JSON);
+  ASSERT_EQ(defaults.size(), committed.size());
+  for (std::size_t i = 0; i < defaults.size(); ++i) {
+    EXPECT_EQ(defaults[i].model, committed[i].model) << i;
+    EXPECT_EQ(defaults[i].cost, committed[i].cost) << to_string(defaults[i].model);
+  }
+  for (const CatalogueEntry& e : kCatalogue) {
+    if (!e.has(kBudget)) continue;
+    const auto count =
+        std::count_if(defaults.begin(), defaults.end(), [&](const ModelCost& c) { return c.model == e.model; });
+    EXPECT_EQ(count, 1) << e.name;
+  }
+}
+
+// The README's budget table is generated (tools/readme_tables.py) from the committed analyze.json: each of its
+// choices must be what the selector picks now, at the cost the embedded benchmark gives.
+TEST(ErrorBudget, TheCommittedTableIsWhatTheSelectorPicks) {
+  std::ifstream in(FCOMB_REPORT_ANALYZE_JSON);
+  ASSERT_TRUE(in) << FCOMB_REPORT_ANALYZE_JSON;
+  const nlohmann::json table = nlohmann::json::parse(in).at("error_budget");
+  ASSERT_FALSE(table.empty());
+  const auto costs = default_model_costs();
+  for (const auto& row : table) {
+    const double n = row.at("n").get<double>(), budget = row.at("budget").get<double>();
+    const BudgetChoice c = cheapest_within_budget(budget, n, costs);
+    EXPECT_EQ(to_string(c.model), row.at("model").get<std::string>()) << "n=" << n << " E=" << budget;
+    EXPECT_EQ(c.cost, row.at("cost").get<double>()) << "n=" << n << " E=" << budget;
+  }
 }
 
 TEST(ErrorBudget, CostsComeFromABenchFile) {

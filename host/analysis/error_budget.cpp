@@ -9,25 +9,49 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/error_metrics.hpp"
+#include "analysis/report_data.hpp"
 #include "models/domain.hpp"
 
 namespace fcomb {
 
-std::vector<ModelCost> default_model_costs() {
-  // Compute cost relative to pow of each catalogue kBudget row, from the benchmark (error_budget.hpp).
-  static constexpr std::pair<Model, double> kCost[] = {
-      {Model::blinn_phong, 1.00}, {Model::schlick, 1.10},       {Model::spherical_gaussian, 0.66},
-      {Model::f_kv, 0.40},        {Model::f_kub, 0.52},         {Model::f_kub2, 0.53},
-      {Model::f_comb, 0.66},      {Model::f_comb_minimax, 0.66}};
+namespace {
+
+// The coherent-input medians of ratio_to_pow for every catalogue kBudget row in a `fcomb bench --json` document;
+// `what` names the document in messages.
+std::vector<ModelCost> costs_from_bench_json(const nlohmann::json& j, const std::string& what) {
   std::vector<ModelCost> out;
-  for (const CatalogueEntry& e : kCatalogue) {
-    if (!e.has(kBudget)) continue;
-    const auto* c =
-        std::find_if(std::begin(kCost), std::end(kCost), [&](const auto& mc) { return mc.first == e.model; });
-    if (c == std::end(kCost)) throw std::logic_error(fmt::format("error budget: no default cost for {}", e.name));
-    out.push_back({c->first, c->second});
+  try {
+    for (const auto& run : j.at("throughput")) {
+      if (run.at("distribution") != "coherent") continue;
+      for (const auto& k : run.at("kernels")) {
+        const auto m = parse_model(k.at("name").get<std::string>());
+        if (m && catalogue_entry(*m).has(kBudget)) out.push_back({*m, k.at("ratio_to_pow").at("median").get<double>()});
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw DomainError(fmt::format("{}: not a `fcomb bench --json` file ({})", what, e.what()));
   }
+  if (out.empty()) throw DomainError(fmt::format("{}: no model costs in it", what));
   return out;
+}
+
+}  // namespace
+
+std::vector<ModelCost> default_model_costs() {
+  // Parsed once: the embedded file is fixed for the life of the program.
+  static const std::vector<ModelCost> costs = [] {
+    const std::string what = "report/data/bench.json (embedded)";
+    std::vector<ModelCost> out = costs_from_bench_json(nlohmann::json::parse(report_data("bench.json")), what);
+    // Every candidate must have a measured cost: a model the benchmark lacks would silently never be chosen.
+    for (const CatalogueEntry& e : kCatalogue) {
+      if (!e.has(kBudget)) continue;
+      if (std::none_of(out.begin(), out.end(), [&](const ModelCost& mc) { return mc.model == e.model; })) {
+        throw std::logic_error(fmt::format("error budget: {} has no cost for {}", what, e.name));
+      }
+    }
+    return out;
+  }();
+  return costs;
 }
 
 std::vector<ModelCost> model_costs_from_bench(const std::filesystem::path& path) {
@@ -44,20 +68,7 @@ std::vector<ModelCost> model_costs_from_bench(const std::filesystem::path& path)
   } catch (const nlohmann::json::exception& e) {
     throw DomainError(fmt::format("{}: not JSON ({})", path.string(), e.what()));
   }
-  std::vector<ModelCost> out;
-  try {
-    for (const auto& run : j.at("throughput")) {
-      if (run.at("distribution") != "coherent") continue;
-      for (const auto& k : run.at("kernels")) {
-        const auto m = parse_model(k.at("name").get<std::string>());
-        if (m && catalogue_entry(*m).has(kBudget)) out.push_back({*m, k.at("ratio_to_pow").at("median").get<double>()});
-      }
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw DomainError(fmt::format("{}: not a `fcomb bench --json` file ({})", path.string(), e.what()));
-  }
-  if (out.empty()) throw DomainError(fmt::format("{}: no model costs in it", path.string()));
-  return out;
+  return costs_from_bench_json(j, path.string());
 }
 
 BudgetChoice cheapest_within_budget(double budget, double n, const std::vector<ModelCost>& costs) {

@@ -16,9 +16,9 @@ struct ModelCost {
   double cost;  // time relative to exact pow in the same run
 };
 
-// The compute costs measured by `fcomb bench` on lavapipe (report/data/bench.json, coherent inputs, n = 80,
-// medians): pow 1.00, Schlick 1.10, spherical Gaussian 0.66, F_KV 0.40, F_KUB 0.52, F_KUB2 0.53, F_COMB 0.66,
-// minimax F_COMB 0.66 (F_COMB's code). Phong is left out: it is not a substitute for the Blinn lobe (other cosine).
+// The compute costs measured by `fcomb bench` on lavapipe: the committed report/data/bench.json, embedded at build
+// time (coherent inputs, n = 80, medians of ratio_to_pow), so they are that file's numbers. One entry per catalogue
+// kBudget row; Phong is not one: it is not a substitute for the Blinn lobe (other cosine).
 std::vector<ModelCost> default_model_costs();
 
 // Costs from a `fcomb bench --json` file (coherent-input medians of ratio_to_pow), for the device it measured.

@@ -21,7 +21,7 @@ add_custom_command(
   OUTPUT ${embedded}
   COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${embedded}" "-DINPUTS=${glsl}" -DFUNCTION=fcomb::brdf::export_glsl
           -DHEADER=export/export_glsl.hpp -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
-  DEPENDS ${glsl} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${glsl} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   COMMENT "embedding the export-brdf GLSL"
   VERBATIM
 )

@@ -35,7 +35,7 @@ add_custom_command(
   OUTPUT ${embedded}
   COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${embedded}" "-DINPUTS=${FCOMB_BENCH_SPV}" -DFUNCTION=bench_spirv
           -DHEADER=bench/bench_spirv.hpp -P ${PROJECT_SOURCE_DIR}/cmake/EmbedSpirv.cmake
-  DEPENDS ${FCOMB_BENCH_SPV} ${PROJECT_SOURCE_DIR}/cmake/EmbedSpirv.cmake
+  DEPENDS ${FCOMB_BENCH_SPV} ${PROJECT_SOURCE_DIR}/cmake/EmbedSpirv.cmake ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   COMMENT "embedding benchmark SPIR-V"
   VERBATIM
 )
