@@ -26,6 +26,9 @@ gtest_discover_tests(fcomb_output_tests DISCOVERY_TIMEOUT 60)
 # The scenes in assets/ are exactly what their generators in tools/ produce, and structurally valid glTF.
 add_test(NAME assets COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/assets/check_assets.py)
 
+# The README's generated tables are what tools/readme_tables.py makes from the committed data under report/data/.
+add_test(NAME readme_tables COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/readme_tables.py check)
+
 # Output safety end to end: full disk, inputs, folders, devices, FIFOs, streams, signals (README "Reliability").
 add_test(NAME output_safety COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.sh $<TARGET_FILE:fcomb>
                                     ${PROJECT_SOURCE_DIR}/assets)
@@ -39,8 +42,13 @@ add_subdirectory(conform)
 add_subdirectory(render)
 add_subdirectory(glsl)
 
-# `fcomb conform` end to end on lavapipe with validation: the command users run on their own driver.
-add_test(NAME conform_cli COMMAND fcomb conform --validation --json ${CMAKE_CURRENT_BINARY_DIR}/conform.json)
+# `fcomb conform` end to end on lavapipe with validation: the command users run on their own driver. Its result
+# must be the committed report/data/conform.json (the README's conformance table) within the tolerance
+# tools/readme_tables.py states: a fresh run that moves a published number fails here.
+add_test(NAME conform_cli
+         COMMAND bash -c [=["$0" conform --validation --json "$1" && "$2" "$3" compare conform "$1" "$4"]=]
+                 $<TARGET_FILE:fcomb> ${CMAKE_CURRENT_BINARY_DIR}/conform.json ${FCOMB_PYTHON}
+                 ${PROJECT_SOURCE_DIR}/tools/readme_tables.py ${PROJECT_SOURCE_DIR}/report/data/conform.json)
 set_tests_properties(conform_cli PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600)
 # The usual way to force validation on, through the loader: its "forced enabled" notice is reported as a loader
 # notice, not counted as a validation message (which would fail every run).
@@ -55,6 +63,12 @@ set_tests_properties(conform_cli_loader_forced_validation PROPERTIES
 add_test(NAME bench_cli_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_report_smoke.sh $<TARGET_FILE:fcomb>
          ${PROJECT_SOURCE_DIR}/.venv/bin/python)
 set_tests_properties(bench_cli_smoke PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600)
+
+# The README's Fig. 8 and beyond-the-paper render metrics: a fresh render matches report/data/render/ within the
+# stated tolerance (tools/readme_tables.py compare render).
+add_test(NAME render_metrics COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_metrics_test.sh $<TARGET_FILE:fcomb>
+                                     ${FCOMB_PYTHON})
+set_tests_properties(render_metrics PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 600)
 
 # `fcomb render --max-error`: the budget decides which pipelines are built.
 add_test(NAME render_budget COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_budget_test.sh $<TARGET_FILE:fcomb>

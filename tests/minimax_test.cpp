@@ -134,8 +134,9 @@ TEST(MinimaxFcomb, ErrorTargetOnFiveToThousand) {
   for (double n : ns) {
     const auto m = fit_minimax_fcomb(n);
     const double e = independent_error(m);
-    EXPECT_LE(e, 0.006) << n;
-    EXPECT_LE(m.max_error, 0.006) << n;
+    // The README's bound: max abs error <= 0.0052 for every n.
+    EXPECT_LE(e, 0.0052) << n;
+    EXPECT_LE(m.max_error, 0.0052) << n;
     // The reported E is what the model does: the independent grid does not find more (within its 1e-7 bound).
     EXPECT_LE(e, m.max_error + 1e-7) << n;
     EXPECT_GE(e, m.max_error - 1e-4) << n;
@@ -155,8 +156,11 @@ TEST(MinimaxFcomb, OtherBandsAndLargeNLimit) {
   EXPECT_LE(fit_minimax_fcomb(1.0).max_error, 1e-9);
   EXPECT_LE(fit_minimax_fcomb(2.0).max_error, 1e-9);
   for (double n : {1001.0, 2048.0, 4096.0, 8192.0, 10000.0}) {
-    EXPECT_LE(independent_error(fit_minimax_fcomb(n)), 0.006) << n;
+    EXPECT_LE(independent_error(fit_minimax_fcomb(n)), 0.0052) << n;
   }
+  // The README's values at n = 5 and n = 80, to the printed two digits.
+  EXPECT_NEAR(fit_minimax_fcomb(5.0).max_error, 0.0018, 0.00005);
+  EXPECT_NEAR(fit_minimax_fcomb(80.0).max_error, 0.0050, 0.00005);
   // n -> inf fits e^-u: E = 0.005191 (cross-checked by a linear program on a grid), approached from below.
   EXPECT_NEAR(fit_minimax_fcomb(10000.0).max_error, 0.005189, 2e-6);
 }

@@ -35,9 +35,51 @@ TEST(Pieces, TighterTargetsUseMorePieces) {
   EXPECT_LT(fit_cubic_pieces(80.0, 1e-2).k, fit_cubic_pieces(80.0, 1e-3).k);
   EXPECT_LE(fit_cubic_pieces(80.0, 3e-4).max_error, 3e-4);
   // Out of reach with kMaxPieces equal pieces: the best fit is returned and says so.
-  const CubicPieces p = fit_cubic_pieces(80.0, 2e-4);
+  const CubicPieces p = fit_cubic_pieces(80.0, 1.5e-4);
   EXPECT_EQ(p.k, kMaxPieces);
-  EXPECT_GT(p.max_error, 2e-4);
+  EXPECT_GT(p.max_error, 1.5e-4);
+}
+
+// Asking for less than kMaxPieces can reach must not return a worse fit than asking for a reachable, looser target
+// would: before the tail was placed for the unreachable case, 2e-4 at n = 80 gave 2.2e-4, above what 3e-4 gives.
+TEST(Pieces, AnUnreachableTargetGetsNoWorseFitThanAReachableOne) {
+  for (double n : {5.0, 16.0, 80.0, 256.0, 1000.0, 10000.0}) {
+    for (double tight : {2e-4, 1.5e-4, 1e-4}) {
+      const CubicPieces best = fit_cubic_pieces(n, tight);
+      if (best.max_error <= tight) continue;  // reachable at this n: the target itself holds it
+      EXPECT_EQ(best.k, kMaxPieces) << n;
+      for (double looser = tight * 1.1; looser <= 1e-3; looser *= 1.1) {
+        const CubicPieces p = fit_cubic_pieces(n, looser);
+        // 0.1 % slack: the search places the tail to that precision, not exactly at the optimum.
+        EXPECT_LE(best.max_error, p.max_error * 1.001) << "n=" << n << " target " << tight << " vs " << looser;
+      }
+    }
+  }
+}
+
+// The README's k-pieces table (target 1e-3): pieces used and max |F - c^n| per n, to the printed two digits.
+TEST(Pieces, TheReadmeTableAtTheDefaultTarget) {
+  struct Row {
+    double n;
+    int k;
+    double max_error;
+  };
+  for (const Row& r : {Row{5, 2, 7.3e-4}, Row{16, 4, 6.5e-4}, Row{80, 5, 6.9e-4}, Row{256, 5, 7.9e-4},
+                       Row{1000, 5, 8.3e-4}, Row{10000, 5, 8.4e-4}}) {
+    const CubicPieces p = fit_cubic_pieces(r.n, 1e-3);
+    EXPECT_EQ(p.k, r.k) << r.n;
+    EXPECT_NEAR(p.max_error, r.max_error, 0.05e-4) << r.n;
+  }
+  // At n = 80 (README): 5e-4 needs 6 pieces, 3e-4 needs 8 (and gets 2.2e-4); 2e-4 is reached only by moving the
+  // tail in (1.98e-4); 1.5e-4 is out of reach and returns that same best fit.
+  EXPECT_EQ(fit_cubic_pieces(80.0, 5e-4).k, 6);
+  const CubicPieces p3 = fit_cubic_pieces(80.0, 3e-4), p2 = fit_cubic_pieces(80.0, 2e-4);
+  const CubicPieces p15 = fit_cubic_pieces(80.0, 1.5e-4);
+  EXPECT_EQ(p3.k, 8);
+  EXPECT_NEAR(p3.max_error, 2.2e-4, 0.05e-4);
+  EXPECT_EQ(p2.k, 8);
+  EXPECT_NEAR(p2.max_error, 1.98e-4, 0.005e-4);
+  EXPECT_NEAR(p15.max_error, 1.98e-4, 0.005e-4);
 }
 
 TEST(Pieces, HardInputsAndDomain) {

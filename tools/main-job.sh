@@ -9,15 +9,10 @@ cd "$(dirname "$0")/.."
 echo "main job: building" >&2
 cmake --preset default >/dev/null
 cmake --build --preset default
-echo "main job: [1/5] the paper's error analysis" >&2
+echo "main job: [1/3] the paper's error analysis" >&2
 build/fcomb analyze --out out/analyze
-echo "main job: [2/5] Figs. 1-7" >&2
+echo "main job: [2/3] Figs. 1-7" >&2
 .venv/bin/python tools/plot_figures.py out/analyze
-for scene in teapot robot; do
-  echo "main job: [$([ $scene = teapot ] && echo 3 || echo 4)/5] Fig. 8, $scene" >&2
-  build/fcomb compare "assets/$scene.gltf" --out out/fig8 --models blinn_phong,f_kv,f_kub,f_comb
-done
-echo "main job: [5/5] beyond the paper: minimax F_COMB, spherical Gaussian, Cook-Torrance, Löw ABC on the Teapot" >&2
-build/fcomb compare assets/teapot.gltf --out out/beyond \
-  --models blinn_phong,f_comb,f_comb_minimax,spherical_gaussian,cook_torrance,low_abc
+echo "main job: [3/3] Fig. 8 (Teapot, Robot) and beyond the paper (Teapot), tools/render_metrics.sh" >&2
+tools/render_metrics.sh build/fcomb out
 echo "main job: done: out/analyze/ (figures in out/analyze/figures/), out/fig8/, out/beyond/" >&2

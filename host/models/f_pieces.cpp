@@ -66,13 +66,55 @@ CubicPieces fit_cubic_pieces(double n, double target) {
   require_shininess(n, kMinShininess, kMaxShininess, "F_PIECES");
   if (!(target >= 1e-5 && target <= 0.1))
     throw DomainError(fmt::format("F_PIECES: target {} outside [1e-5, 0.1]", target));
-  // u where c^n = target / 2, or the end of the lobe (c = 0) for small n.
-  const double u_tail = std::min(n, u_at_level(0.5 * target, n));
-  CubicPieces best;
-  for (int k = 1; k <= kMaxPieces; ++k) {
-    best = fit_with(k, n, u_tail);
-    if (best.max_error <= target) break;
+  // u where c^n = level, or the end of the lobe (c = 0) for small n.
+  const auto tail_at = [n](double level) { return std::min(n, u_at_level(level, n)); };
+  // Reachable: the tail where c^n = target / 2, so the cut costs at most half the budget.
+  const double u_tail = tail_at(0.5 * target);
+  for (int k = 1; k < kMaxPieces; ++k) {
+    CubicPieces p = fit_with(k, n, u_tail);
+    if (p.max_error <= target) return p;
   }
+  CubicPieces best = fit_with(kMaxPieces, n, u_tail);
+  if (best.max_error <= target) return best;
+  // Out of reach with the half-target tail: the pieces' error, not the cut, is what exceeds the target, so a
+  // tail further in (shorter pieces, a larger step at the cut) does better. Keeping the half-target tail here
+  // made an unreachable target return a worse fit than a reachable, larger one (2e-4 gave 2.55e-4 at n = 80,
+  // where 3e-4 gives 2.2e-4). The max error against the cut's level is unimodal (the cut's step grows, the pieces'
+  // error shrinks), so a coarse log grid brackets its minimum and a golden-section search refines it.
+  const auto fit_at = [&](double log_level) { return fit_with(kMaxPieces, n, tail_at(std::exp(log_level))); };
+  const double lo = std::log(0.5 * target);
+  const double hi = std::log(std::min(0.5, 64.0 * target));
+  constexpr int kGrid = 12;
+  int best_i = 0;
+  for (int i = 0; i <= kGrid; ++i) {
+    CubicPieces p = i == 0 ? best : fit_at(lo + (hi - lo) * i / kGrid);
+    if (p.max_error < best.max_error) {
+      best = p;
+      best_i = i;
+    }
+  }
+  double a = lo + (hi - lo) * std::max(best_i - 1, 0) / kGrid;
+  double b = lo + (hi - lo) * std::min(best_i + 1, kGrid) / kGrid;
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
+  CubicPieces p1 = fit_at(x1), p2 = fit_at(x2);
+  for (int it = 0; it < 12; ++it) {
+    if (p1.max_error < p2.max_error) {
+      b = x2;
+      x2 = x1;
+      p2 = p1;
+      x1 = b - phi * (b - a);
+      p1 = fit_at(x1);
+    } else {
+      a = x1;
+      x1 = x2;
+      p1 = p2;
+      x2 = a + phi * (b - a);
+      p2 = fit_at(x2);
+    }
+  }
+  for (const CubicPieces* p : {&p1, &p2})
+    if (p->max_error < best.max_error) best = *p;
   return best;
 }
 

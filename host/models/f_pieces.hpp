@@ -21,8 +21,9 @@ struct CubicPieces {
 };
 
 // The fewest pieces (<= kMaxPieces) that reach max abs error <= target at n in [1, 10000] (DomainError outside,
-// or for a target outside [1e-5, 0.1]); with kMaxPieces not enough, the kMaxPieces fit (max_error says so).
-// The tail sits where c^n falls to target / 2, so the cut costs at most half the budget.
+// or for a target outside [1e-5, 0.1]), with the tail where c^n falls to target / 2, so the cut costs at most half
+// the budget. With kMaxPieces not enough, the kMaxPieces fit whose tail is placed to minimise the max error
+// (max_error says what it reached): an unreachable target never gets a worse fit than a reachable, larger one.
 CubicPieces fit_cubic_pieces(double n, double target = 1e-3);
 
 // The model: the shader's comparisons (index clamped to [0, k - 1]; u < u_tail ? max(piece, 0) : 0), c clamped.

@@ -175,6 +175,13 @@ TEST_F(Conform, PiecesPassAndReadTheirOwnBlock) {
   }
 }
 
+// The README publishes how many results each broken kernel fails on the tests' small grid (lavapipe): each count
+// is held here within 10 %, so a harness that grew blind to part of a fault (or the README) cannot go unnoticed.
+void expect_published_count(std::size_t measured, double published, const std::string& what) {
+  EXPECT_NEAR(static_cast<double>(measured), published, 0.1 * published)
+      << what << " (README says " << published << ")";
+}
+
 TEST_F(Conform, PiecesFailOnAnOffByOneIndex) {
   ConformOptions o = small({"f_pieces"});
   o.spirv_override = kernel("broken_pieces_off_by_one.comp.spv");
@@ -184,6 +191,7 @@ TEST_F(Conform, PiecesFailOnAnOffByOneIndex) {
   RecordProperty("harness_max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
   EXPECT_FALSE(r.passed());
   EXPECT_GT(r.results.at(0).failures, 1000u);
+  expect_published_count(r.results.at(0).failures, 30701, "off-by-one piece index failures");
 }
 
 TEST_F(Conform, PiecesFailOnAMissingResultClamp) {
@@ -195,6 +203,7 @@ TEST_F(Conform, PiecesFailOnAMissingResultClamp) {
   RecordProperty("harness_max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
   EXPECT_FALSE(r.passed());
   EXPECT_GT(r.results.at(0).out_of_range, 0u);
+  expect_published_count(r.results.at(0).out_of_range, 280, "results above 1 without the clamp");
 }
 
 TEST_F(Conform, PiecesFailOnACoefficientPerturbedBy1e4) {
@@ -206,6 +215,7 @@ TEST_F(Conform, PiecesFailOnACoefficientPerturbedBy1e4) {
   RecordProperty("harness_max_tolerance_ratio", fmt::format("{:.3g}", r.results.at(0).max_tolerance_ratio));
   EXPECT_FALSE(r.passed());
   EXPECT_GT(r.results.at(0).failures, 0u);
+  expect_published_count(r.results.at(0).failures, 27931, "perturbed t^1 coefficient failures");
 }
 
 // The physically based BRDFs: their own kernel and cosine 4-tuples on the same harness. The real kernels pass with
@@ -241,6 +251,8 @@ TEST_F(Conform, BrdfsFailOnFresnelExponent4) {
   for (const VariantResult& v : r.results) {
     RecordProperty(v.variant.name + "_failures", static_cast<int>(v.failures));
     EXPECT_GT(v.failures, 1000u) << v.variant.name;
+    expect_published_count(v.failures, v.variant.name == "cook_torrance" ? 44317 : 46378,
+                           v.variant.name + " Fresnel exponent 4 failures");
   }
 }
 
@@ -254,6 +266,7 @@ TEST_F(Conform, BrdfFailsWithoutTheNdotLCut) {
   ASSERT_FALSE(r.results.at(0).worst.empty());
   EXPECT_LE(r.results.at(0).worst[0].tuple.at(0), 0.0f);  // the offenders are the unlit tuples
   EXPECT_EQ(r.results.at(0).worst[0].expected, 0.0);
+  expect_published_count(r.results.at(0).failures, 8552, "no N.L cut failures");
 }
 
 TEST_F(Conform, BrdfFailsWithoutTheCos4Term) {
@@ -263,6 +276,7 @@ TEST_F(Conform, BrdfFailsWithoutTheCos4Term) {
   RecordProperty("harness_failures", static_cast<int>(r.results.at(0).failures));
   EXPECT_FALSE(r.passed());
   EXPECT_GT(r.results.at(0).failures, 1000u);
+  expect_published_count(r.results.at(0).failures, 34370, "D without cos^4 failures");
 }
 
 TEST_F(Conform, BrdfsFailOnAPerturbedParameter) {
