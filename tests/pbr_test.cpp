@@ -233,14 +233,23 @@ TEST(Pbr, AbcMappingPinsTheHalfWidth) {
   EXPECT_GT(abc_lobe_match(80.0, 2.0, AbcArgument::linear).max_abs, abc_lobe_match(80.0, 2.0).max_abs);
 }
 
-TEST(Pbr, ReportsTheMeasuredMatch) {
-  std::printf("%8s | %-28s | %-28s | %-28s | %-28s\n", "n", "beckmann max|.| rel@1/2 rel@1/10",
-              "abc C=2 max|.| rel@1/10", "abc C=4 max|.| rel@1/10", "abc linear C=2 max|.|");
+// How well the renderer's mappings from n match c^n (it only printed a table before; now it asserts what the README
+// says and what the table showed): Beckmann's error falls like 1/n (0.0057 at n = 80, README), ABC's does not
+// vanish (0.081 at n = 80 with C = 2, README; above 0.07 at every n), C = 4 matches better than C = 2 and the linear
+// reading worse than the squared one at every n.
+TEST(Pbr, TheMeasuredMatchAsPublished) {
+  EXPECT_NEAR(beckmann_lobe_match(80.0).max_abs, 0.0057, 0.00005);
+  EXPECT_NEAR(abc_lobe_match(80.0, 2.0).max_abs, 0.081, 0.0005);
+  double previous_beckmann = 1.0;
   for (double n : {1.0, 5.0, 10.0, 32.0, 80.0, 256.0, 1000.0, 10000.0}) {
     const LobeMatch b = beckmann_lobe_match(n), a2 = abc_lobe_match(n, 2.0), a4 = abc_lobe_match(n, 4.0),
                     l2 = abc_lobe_match(n, 2.0, AbcArgument::linear);
-    std::printf("%8g | %8.5f %9.5f %9.5f | %8.5f %9.5f        | %8.5f %9.5f        | %8.5f\n", n, b.max_abs,
-                b.rel_at_half, b.rel_at_tenth, a2.max_abs, a2.rel_at_tenth, a4.max_abs, a4.rel_at_tenth, l2.max_abs);
+    EXPECT_LT(b.max_abs, previous_beckmann) << n;
+    if (n >= 32.0) EXPECT_NEAR(b.max_abs * n, 0.46, 0.04) << n;  // ~1/n
+    previous_beckmann = b.max_abs;
+    EXPECT_GT(a2.max_abs, 0.07) << n;
+    EXPECT_LT(a4.max_abs, a2.max_abs) << n;
+    EXPECT_GT(l2.max_abs, a2.max_abs) << n;
   }
 }
 

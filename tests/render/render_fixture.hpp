@@ -22,12 +22,14 @@ class RenderTest : public fcomb::test::LavapipeTest {
  protected:
   void SetUp() override {
     LavapipeTest::SetUp();
+    if (IsSkipped()) return;  // no device: LavapipeTest said why
     dir = std::filesystem::temp_directory_path() /
           ("fcomb_render_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::create_directories(dir);
   }
   void TearDown() override {
     LavapipeTest::TearDown();
+    if (dir.empty()) return;  // skipped before the folder was made
     std::error_code ec;
     std::filesystem::remove_all(dir, ec);
   }

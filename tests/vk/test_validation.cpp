@@ -79,6 +79,12 @@ namespace fcomb::vk::test {
 
 // VK_LAYER_PATH replaces the loader's explicit-layer search path, which hides the installed layer.
 TEST(InstanceValidation, MissingLayerIsAClearError) {
+  // Without a driver no instance can be made at all, so there is no missing layer to report: skip, with why.
+  try {
+    Instance probe{InstanceOptions{}};
+  } catch (const Error& e) {
+    GTEST_SKIP() << "no Vulkan driver: " << e.what();
+  }
   const char* old = std::getenv("VK_LAYER_PATH");
   const std::string saved = old ? old : "";
   ::setenv("VK_LAYER_PATH", "/nonexistent-fcomb-layer-dir", 1);

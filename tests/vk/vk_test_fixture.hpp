@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,9 +32,18 @@ inline InstanceOptions validated() {
 class VkTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    instance.emplace(validated());
-    log = instance->shared_log();
-    make_device({});
+    // Without a driver there is nothing to test: skip with the reason, rather than fail here and crash in
+    // TearDown on the log that was never made.
+    try {
+      instance.emplace(validated());
+      log = instance->shared_log();
+      make_device({});
+    } catch (const std::exception& e) {
+      device.reset();
+      instance.reset();
+      log.reset();
+      GTEST_SKIP() << "no Vulkan device for this test: " << e.what();
+    }
   }
 
   void make_device(const DeviceFeatures& features) {
@@ -47,7 +57,7 @@ class VkTest : public ::testing::Test {
   void TearDown() override {
     device.reset();
     instance.reset();
-    if (expect_clean) {
+    if (expect_clean && log) {
       EXPECT_EQ(log->count(), 0u) << log->summary();
     }
   }
