@@ -220,16 +220,35 @@ void check_asset(const json& doc) {
   }
 }
 
-void check_extensions_required(const json& doc) {
-  const At at{"extensionsRequired", "glTF.schema.json"};
-  const json* v = member(doc, "extensionsRequired");
-  if (!v) return;
+// extensionsUsed / extensionsRequired (glTF.schema.json): a non-empty array of unique strings, or absent.
+const json* extension_names(const json& doc, const char* key) {
+  const At at{key, "glTF.schema.json"};
+  const json* v = member(doc, key);
+  if (!v) return nullptr;
   if (!v->is_array() || v->empty()) fail(at, "must be a non-empty array of names, not " + shown(*v));
   for (std::size_t i = 0; i < v->size(); ++i) {
     const json& name = (*v)[i];
     if (!name.is_string()) fail(at[i], "must be a string, not " + shown(name));
     for (std::size_t j = 0; j < i; ++j) {
       if ((*v)[j] == name) fail(at[i], "repeats " + shown(name) + " (uniqueItems)");
+    }
+  }
+  return v;
+}
+
+void check_extensions_required(const json& doc) {
+  const json* used = extension_names(doc, "extensionsUsed");
+  const json* v = extension_names(doc, "extensionsRequired");
+  if (!v) return;
+  const At at{"extensionsRequired", "glTF.schema.json"};
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    const json& name = (*v)[i];
+    // Specification 3.12 "Specifying Extensions": every extension an asset uses MUST be listed in extensionsUsed,
+    // and a required one is used ("extensionsRequired" lists those of extensionsUsed the asset cannot load without).
+    if (!used || std::find(used->begin(), used->end(), name) == used->end()) {
+      fail(at[i].cite("specification, 3.12 Specifying Extensions"),
+           fmt::format("is {}, which extensionsUsed does not list (every required extension is a used one)",
+                       shown(name)));
     }
     // Specification 3.12 "Specifying Extensions": a loader that does not support a required extension must not
     // load the asset.
@@ -348,7 +367,12 @@ void check_material(const json& m, const At& at) {
   }
   number_array(m, "emissiveFactor", at, 3, unit_interval());
   string_enum(m, "alphaMode", at, {"OPAQUE", "MASK", "BLEND"});
-  number(m, "alphaCutoff", at, at_least(0));
+  // material.schema.json, alphaCutoff: "This value MUST be ignored for other alpha modes. When alphaMode is not
+  // defined, this value MUST NOT be defined." So a cutoff beside OPAQUE or BLEND is valid (and ignored; fcomb
+  // does not use it); a cutoff without any alphaMode is not.
+  if (number(m, "alphaCutoff", at, at_least(0)) && !member(m, "alphaMode")) {
+    fail(at / "alphaCutoff", "is defined without alphaMode (it must not be; it is MASK mode's threshold)");
+  }
   boolean(m, "doubleSided", at);
 }
 
@@ -401,6 +425,32 @@ void each(const json& doc, const char* key, const char* source, Check check) {
   }
 }
 
+// Specification 3.7.2.1 (Meshes, Overview): the POSITION accessor MUST have min and max defined. A cross-reference,
+// so checked after every accessor and mesh has passed its own schema; an index out of range is the loader's to
+// report (with the accessor count), so it is skipped here.
+void check_position_bounds(const json& doc) {
+  const json* meshes = member(doc, "meshes");
+  const json* accessors = member(doc, "accessors");
+  if (!meshes || !accessors || !accessors->is_array()) return;
+  for (std::size_t m = 0; m < meshes->size(); ++m) {
+    const json& prims = (*meshes)[m].at("primitives");
+    for (std::size_t p = 0; p < prims.size(); ++p) {
+      const json* pos = member(prims[p].at("attributes"), "POSITION");
+      if (!pos) continue;
+      const auto index = pos->get<double>();
+      if (index >= static_cast<double>(accessors->size())) continue;
+      const json& a = (*accessors)[static_cast<std::size_t>(index)];
+      for (const char* bound : {"min", "max"}) {
+        if (!member(a, bound)) {
+          fail(At{fmt::format("accessors[{}]", static_cast<std::size_t>(index)), "specification, 3.7.2.1 Overview"} /
+                   bound,
+               fmt::format("is required: the accessor is the POSITION of meshes[{}].primitives[{}]", m, p));
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void check_gltf_schema(const nlohmann::json& doc) {
@@ -417,6 +467,7 @@ void check_gltf_schema(const nlohmann::json& doc) {
   each(doc, "buffers", "buffer.schema.json", check_buffer);
   each(doc, "materials", "material.schema.json", check_material);
   each(doc, "cameras", "camera.schema.json", check_camera);
+  check_position_bounds(doc);
   if (const json* ext = member(doc, "extensions"); ext && ext->is_object()) {
     if (const json* lights = member(*ext, "KHR_lights_punctual")) {
       const At at{"extensions.KHR_lights_punctual", "glTF.KHR_lights_punctual.schema.json"};

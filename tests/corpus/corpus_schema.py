@@ -151,6 +151,20 @@ def schema_cases(case, good, set_):
         with_light({"type": "point"}),
         set_(["extensionsRequired"], ["KHR_lights_punctual", "KHR_lights_punctual"])),
         r"extensionsRequired\[1\] repeats", "the same name twice (uniqueItems)" + W)
+    case("extension_required_not_used.gltf", both(with_light({"type": "point"}), pop_(["extensionsUsed"]),
+                                                  set_(["extensionsRequired"], ["KHR_lights_punctual"])),
+         r"extensionsRequired\[0\] .*extensionsUsed does not list", "a required extension not in extensionsUsed" + W)
+    case("extension_required_other_used.gltf", both(with_light({"type": "point"}),
+                                                    set_(["extensionsUsed"], ["KHR_materials_unlit"]),
+                                                    set_(["extensionsRequired"], ["KHR_lights_punctual"])),
+         r"extensionsRequired\[0\] .*extensionsUsed does not list",
+         "extensionsUsed lists another extension than the required one" + W)
+    case("extensions_used_empty.gltf", set_(["extensionsUsed"], []), r"extensionsUsed .*non-empty",
+         "extensionsUsed []" + W)
+    case("extensions_used_repeated.gltf", set_(["extensionsUsed"], ["KHR_lights_punctual", "KHR_lights_punctual"]),
+         r"extensionsUsed\[1\] repeats", "extensionsUsed names one twice (uniqueItems)" + W)
+    good("extension_used_not_required.gltf", set_(["extensionsUsed"], ["KHR_materials_unlit"]),
+         "extensionsUsed names an extension fcomb does not implement, not required (ignored, as the spec allows)")
     good("extension_required_lights.gltf", both(with_light({"type": "point", "intensity": 5}),
                                                 set_(["extensionsRequired"], ["KHR_lights_punctual"])),
          "extensionsRequired KHR_lights_punctual, which fcomb implements")
@@ -231,6 +245,10 @@ def schema_cases(case, good, set_):
          "VEC3 min of 2 numbers" + W)
     case("accessor_max_string.gltf", set_(acc0 + ["max"], [1, "1", 0]), r"accessors\[0\]\.max\[1\] must be a number",
          "max with a string item" + W)
+    case("position_min_missing.gltf", pop_(acc0 + ["min"]), r"accessors\[0\]\.min is required.*POSITION",
+         "POSITION accessor without min" + W)
+    case("position_max_missing.gltf", pop_(acc0 + ["max"]), r"accessors\[0\]\.max is required.*POSITION",
+         "POSITION accessor without max" + W)
     case("sparse_count_zero.gltf", set_(acc0 + ["sparse"], dict(sparse, count=0)), r"sparse\.count is 0",
          "sparse count 0")
     case("sparse_indices_float.gltf", set_(acc0 + ["sparse"], dict(sparse, indices={"bufferView": 1,
@@ -286,6 +304,12 @@ def schema_cases(case, good, set_):
          "alphaMode TRANSLUCENT" + W)
     case("alpha_cutoff_negative.gltf", lambda d: d["materials"][0].update({"alphaMode": "MASK", "alphaCutoff": -0.1}),
          r"alphaCutoff is -0\.1; must be >= 0", "alphaCutoff -0.1" + W)
+    case("alpha_cutoff_without_mode.gltf", set_(mat + ["alphaCutoff"], 0.5),
+         r"materials\[0\]\.alphaCutoff is defined without alphaMode", "alphaCutoff without alphaMode" + W)
+    good("alpha_cutoff_opaque.gltf", lambda d: d["materials"][0].update({"alphaMode": "OPAQUE", "alphaCutoff": 0.3}),
+         "alphaCutoff beside OPAQUE (valid; the spec says it is ignored there)")
+    good("alpha_cutoff_blend.gltf", lambda d: d["materials"][0].update({"alphaMode": "BLEND", "alphaCutoff": 0.3}),
+         "alphaCutoff beside BLEND (valid, ignored)")
     case("double_sided_string.gltf", set_(mat + ["doubleSided"], "yes"), r"doubleSided must be true or false",
          "doubleSided 'yes'" + W)
     good("material_on_bounds.gltf", set_(mat, {"pbrMetallicRoughness": {"baseColorFactor": [0, 0, 1, 1],
