@@ -72,5 +72,21 @@ mkdir "$tmp/costs_folder"
 check "--costs naming a folder is exit 2" exit_is 2 "$fcomb" "${render[@]}" --out "$tmp/c.png" --max-error 0.01 --costs "$tmp/costs_folder"
 mkfifo "$tmp/costs_fifo"
 check "--costs naming a FIFO is exit 2, not a hang" exit_is 2 timeout 20 "$fcomb" "${render[@]}" --out "$tmp/c.png" --max-error 0.01 --costs "$tmp/costs_fifo"
+# fcomb report: the page, the joined JSON, the plots and the data appear together or not at all.
+data="$(cd "$(dirname "$0")/.." && pwd)/report/data"
+mkdir "$tmp/rep"
+echo "old page" >"$tmp/rep/README.md"
+echo '{"passed": true, "variants": "not a list"}' >"$tmp/bogus_conform.json"
+check "report with a bogus input is exit 2" bash -c "'$fcomb' report --out '$tmp/rep' --analyze '$data/analyze' \
+  --bench '$data/bench.json' --conform '$tmp/bogus_conform.json' >/dev/null 2>&1; test \$? -eq 2"
+check "and leaves the old report as it was, nothing added" \
+  bash -c "test \"\$(ls -A '$tmp/rep')\" = README.md && grep -qx 'old page' '$tmp/rep/README.md'"
+check "report from the committed data" exit_is 0 "$fcomb" report --out "$tmp/rep" --analyze "$data/analyze" \
+  --bench "$data/bench.json" --conform "$data/conform.json"
+check "writes the page, the JSON, the plots and the data together" test -s "$tmp/rep/README.md" -a \
+  -s "$tmp/rep/report.json" -a -s "$tmp/rep/pareto_32-100.png" -a -s "$tmp/rep/data/conform.json" -a \
+  -s "$tmp/rep/data/analyze/analyze.json" -a -s "$tmp/rep/data/catalogue.json"
+check "report refuses an --out that is a file" bash -c "'$fcomb' report --out '$tmp/rep/README.md' \
+  --analyze '$data/analyze' --bench '$data/bench.json' --conform '$data/conform.json' >/dev/null 2>&1; test \$? -eq 2"
 check "no temporaries after everything" no_temporaries "$tmp"
 finish output_safety

@@ -1,13 +1,17 @@
 // `fcomb report`: the speed-against-error report. Reuses analyze, conform and bench results when given, runs the
 // missing ones (as this executable's own subcommands, so the numbers are exactly what those commands print), then
-// writes the page, the joined JSON and the plots with tools/report.py.
+// makes the page, the joined JSON and the plots with tools/report.py, all in a scratch folder, and commits the
+// whole set into --out at once (StagedOutputs).
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <memory>
 #include <vector>
 
@@ -55,11 +59,39 @@ int run_child(const std::vector<std::string>& args, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : kExitCheckFailed;
 }
 
+// The run's own scratch folder (the children and tools/report.py write there; nothing of it is a result until
+// StagedOutputs commits its files into --out), removed when the run ends, however it ends.
+class WorkFolder {
+ public:
+  WorkFolder() {
+    std::string pattern = (fs::temp_directory_path() / "fcomb-report-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw OutputError("cannot create a scratch folder in " + pattern);
+    path_ = pattern;
+  }
+  WorkFolder(const WorkFolder&) = delete;
+  WorkFolder& operator=(const WorkFolder&) = delete;
+  ~WorkFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
 void copy_into(const fs::path& from, const fs::path& to) {
   std::error_code ec;
   fs::create_directories(to.parent_path(), ec);
   fs::copy(from, to, fs::copy_options::overwrite_existing | fs::copy_options::recursive, ec);
   if (ec) throw OutputError(fmt::format("cannot copy {} to {}: {}", from.string(), to.string(), ec.message()));
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) throw OutputError("cannot read back " + p.string());
+  return bytes;
 }
 
 bool conformance_passed(const fs::path& conform_json) {
@@ -73,7 +105,7 @@ bool conformance_passed(const fs::path& conform_json) {
 }
 
 int run(const ReportOptions& o) {
-  const fs::path out = o.out, data = out / "data";
+  const fs::path out = o.out;
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   for (const auto& [given, what] :
        {std::pair{o.analyze_dir, "--analyze"}, {o.conform_json, "--conform"}, {o.bench_json, "--bench"}}) {
@@ -89,33 +121,60 @@ int run(const ReportOptions& o) {
     // after the report's progress lines. The session is closed again at once; the children open their own.
     open_session(o.device, false);
   }
+  // Every file of the report (the page, the joined JSON, the plots, the data it was made from and the logs)
+  // appears in --out together or not at all: the work happens in a scratch folder and StagedOutputs commits the
+  // whole set at the end. The page and the joined JSON are staged now, so an unwritable --out fails before the
+  // runs.
+  StagedOutputs outputs;
+  outputs.stage(out / "README.md");
+  outputs.stage(out / "report.json");
+  const WorkFolder work;
+  const fs::path data = work.path() / "data";
   std::error_code ec;
   fs::create_directories(data, ec);
   if (ec) throw OutputError(fmt::format("cannot create {}: {}", data.string(), ec.message()));
   std::vector<std::string> device;
   if (!o.device.empty()) device = {"--device", o.device};
+  // Given inputs already where the report keeps them (`--analyze report/data/analyze --out report`) stay as they
+  // are; any other given input is protected, so no output of the report can replace it.
+  std::vector<fs::path> in_place;
+  auto reuse = [&](const fs::path& given, const fs::path& rel) {
+    std::error_code same_ec;
+    if (fs::exists(out / rel, same_ec) && fs::equivalent(given, out / rel, same_ec)) {
+      in_place.push_back(rel);
+    } else if (fs::is_directory(given)) {
+      for (const auto& e : fs::recursive_directory_iterator(given)) {
+        if (e.is_regular_file()) outputs.protect_input(e.path());
+      }
+    } else {
+      outputs.protect_input(given);
+    }
+    copy_into(given, data / rel.filename());
+  };
 
   if (!o.analyze_dir.empty()) {
-    copy_into(o.analyze_dir, data / "analyze");
+    reuse(o.analyze_dir, fs::path("data") / "analyze");
   } else if (run_child({self, "analyze", "--quiet", "--out", (data / "analyze").string()}, data / "analyze.log") != 0) {
-    throw OutputError("fcomb analyze failed (see " + (data / "analyze.log").string() + ")");
+    throw OutputError("fcomb analyze failed (its error is above); nothing written");
   }
   if (!o.conform_json.empty()) {
-    copy_into(o.conform_json, data / "conform.json");
+    reuse(o.conform_json, fs::path("data") / "conform.json");
   } else {
     std::vector<std::string> args{self, "conform", "--json", (data / "conform.json").string()};
     args.insert(args.end(), device.begin(), device.end());
     // A failing conformance still gives a report (marked FAIL per model); only a run that wrote nothing stops it.
     run_child(args, data / "conform.log");
-    if (!fs::exists(data / "conform.json")) throw OutputError("fcomb conform wrote no results (see conform.log)");
+    if (!fs::exists(data / "conform.json"))
+      throw OutputError("fcomb conform wrote no results (its error is above); nothing written");
   }
   if (!o.bench_json.empty()) {
-    copy_into(o.bench_json, data / "bench.json");
+    reuse(o.bench_json, fs::path("data") / "bench.json");
   } else {
     std::vector<std::string> args{self, "bench", "--json", (data / "bench.json").string()};
     if (o.quick) args.push_back("--quick");
     args.insert(args.end(), device.begin(), device.end());
-    if (run_child(args, data / "bench.log") != 0) throw OutputError("fcomb bench failed (see bench.log)");
+    if (run_child(args, data / "bench.log") != 0)
+      throw OutputError("fcomb bench failed (its error is above); nothing written");
   }
   // The report's labels and groupings are the catalogue's: the script reads them instead of keeping a copy.
   nlohmann::json catalogue = nlohmann::json::array();
@@ -123,16 +182,36 @@ int run(const ReportOptions& o) {
     catalogue.push_back(
         {{"name", k.name}, {"label", k.label}, {"same_function_as", k.same_function_as}, {"physically_based", k.brdf}});
   }
-  write_file_atomically(data / "catalogue.json", catalogue.dump(1) + "\n");
-  const int rc = run_child({o.python, script, out.string()}, data / "report.log");
-  if (rc != 0)
-    throw OutputError(fmt::format("tools/report.py failed with {} (see {})", rc, (data / "report.log").string()));
+  write_bytes_checked(data / "catalogue.json", catalogue.dump(1) + "\n");
+  const int rc = run_child({o.python, script, work.path().string()}, data / "report.log");
+  // Nothing is committed on a failure: --out keeps what it had. The script's one-line reason is on stderr above.
+  if (rc != 0) throw OutputError(fmt::format("tools/report.py failed with {}; nothing written", rc));
+  const bool passed = conformance_passed(data / "conform.json");
+  for (const auto& e : fs::recursive_directory_iterator(work.path())) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), work.path());
+    bool kept = false;
+    for (const fs::path& p : in_place) {
+      const auto mismatch = std::mismatch(p.begin(), p.end(), rel.begin(), rel.end());
+      kept = kept || mismatch.first == p.end();
+    }
+    if (kept) continue;
+    std::string bytes = read_all(e.path());
+    if (rel.extension() == ".log") {
+      // The logs name the scratch folder the tools wrote to; what they wrote lands in --out.
+      const std::string from = work.path().string(), to = out.string();
+      for (std::size_t at = bytes.find(from); at != std::string::npos; at = bytes.find(from, at + to.size()))
+        bytes.replace(at, from.size(), to);
+    }
+    outputs.write(out / rel, bytes);
+  }
+  outputs.commit();
   std::printf("report: %s/README.md\n", out.string().c_str());
   // The page is written either way (it marks the failing models), but a report of a failed conformance is a
   // failed check, not a success.
-  if (!conformance_passed(data / "conform.json")) {
+  if (!passed) {
     std::fprintf(stderr, "fcomb report: the conformance it summarises failed (see %s)\n",
-                 (data / "conform.json").string().c_str());
+                 (out / "data" / "conform.json").string().c_str());
     return kExitCheckFailed;
   }
   return kExitOk;
