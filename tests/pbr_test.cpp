@@ -245,7 +245,9 @@ TEST(Pbr, TheMeasuredMatchAsPublished) {
     const LobeMatch b = beckmann_lobe_match(n), a2 = abc_lobe_match(n, 2.0), a4 = abc_lobe_match(n, 4.0),
                     l2 = abc_lobe_match(n, 2.0, AbcArgument::linear);
     EXPECT_LT(b.max_abs, previous_beckmann) << n;
-    if (n >= 32.0) EXPECT_NEAR(b.max_abs * n, 0.46, 0.04) << n;  // ~1/n
+    if (n >= 32.0) {
+      EXPECT_NEAR(b.max_abs * n, 0.46, 0.04) << n;  // ~1/n
+    }
     previous_beckmann = b.max_abs;
     EXPECT_GT(a2.max_abs, 0.07) << n;
     EXPECT_LT(a4.max_abs, a2.max_abs) << n;
