@@ -15,6 +15,7 @@ wrote, committed):
     conformance    conform.json          (fcomb conform --validation --json)
     render-fig8    render/fig8/{teapot,robot}_metrics.json  (fcomb compare, tools/render_metrics.sh)
     render-beyond  render/beyond/teapot_metrics.json        (same)
+    speed          ../report.json         (fcomb report: the benchmark joined with the conformance bands)
 
 Usage:
     readme_tables.py write [--readme README.md] [--data report/data]   rewrite every block in place
@@ -175,12 +176,31 @@ def render_beyond(data):
     return render_table([(os.path.join(data, "render", "beyond", "teapot_metrics.json"), "Teapot", labels(data))])
 
 
+def speed(data):
+    report = load_json(os.path.join(os.path.dirname(data), "report.json"))
+    label = labels(data)
+
+    def ratio(x):
+        return "" if x is None else f"{x:.2f}"
+
+    out = ["| model | compute time / pow | same, shuffled inputs | full-screen pass / pow | max abs error, n in [32, 100) |",
+           "|---|---|---|---|---|"]
+    for m in report["models"]:
+        band = next((b for b in m.get("bands") or [] if b["band"] == "[32, 100)"), None)
+        error = sci(band["max_abs"]) if band else "—"
+        out.append(f"| {label.get(m['name'], m['name'])} | {ratio(m.get('ratio_to_pow'))} | "
+                   f"{ratio(m.get('ratio_to_pow_divergent'))} | {ratio(m.get('fragment_fullscreen_ratio_to_pow'))} | "
+                   f"{error} |")
+    return out
+
+
 BLOCKS = {
     "paper-claims": paper_claims,
     "error-budget": error_budget,
     "conformance": conformance,
     "render-fig8": render_fig8,
     "render-beyond": render_beyond,
+    "speed": speed,
 }
 
 BLOCK_RE = re.compile(r"(<!-- BEGIN generated:([a-z0-9-]+)[^>]*-->\n)(.*?)(<!-- END generated:\2 -->)", re.S)
