@@ -68,6 +68,13 @@ add_library(fcomb_render STATIC
   render/gltf_json_bounds.cpp
   render/gltf_schema_check.cpp
   render/mesh_validation.cpp
+  render/accessor_floats.cpp
+  render/gltf_attributes.cpp
+  render/gltf_materials.cpp
+  render/texture_decode.cpp
+  render/texture_mips.cpp
+  render/gpu_textures.cpp
+  render/material_features.cpp
   render/normal_generation.cpp
   render/shininess_mapping.cpp
   render/shading_model.cpp

@@ -15,6 +15,8 @@ fcomb_add_spirv(fcomb_kernels_spirv FCOMB_KERNEL_SPV
 fcomb_add_spirv(fcomb_render_spirv FCOMB_RENDER_SPV
   render/mesh.vert
   render/shade.frag
+  render/mesh_textured.vert
+  render/shade_textured.frag
   INCLUDE_DIRS include
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/spirv
 )

@@ -74,6 +74,7 @@ int run(const RenderCliOptions& o) {
   const render::ShadingPlan plan = render::plan_shading(scene, shading);
   const double coefficients_ms = ms_since(t);
   if (c.verbose) std::fputs(render::describe_plan(scene, plan).c_str(), stderr);
+  for (const std::string& w : plan.warnings) std::fprintf(stderr, "fcomb render: warning: %s\n", w.c_str());
 
   t = Clock::now();
   const RenderSession session = open_render_session(c);

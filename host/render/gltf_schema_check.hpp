@@ -9,7 +9,7 @@
 namespace fcomb::render {
 
 // The one extension fcomb implements; extensionsRequired naming any other makes the file unloadable.
-inline constexpr const char* kImplementedExtensions[] = {"KHR_lights_punctual"};
+inline constexpr const char* kImplementedExtensions[] = {"KHR_lights_punctual", "KHR_texture_transform"};
 
 // Throws InputError (one line, "<json path> <problem> (<schema file>)") at the first rule `doc` breaks. `doc` is
 // the whole document, already bounded in size and depth (gltf_json_bounds.hpp).

@@ -40,17 +40,35 @@ static_assert(offsetof(FrameUniforms, counts) == 96);
 static_assert(offsetof(FrameUniforms, lights) == 112);
 static_assert(sizeof(FrameUniforms) == 112 + 64 * kMaxLights);
 
+// A texture's uv: uv' = (dot(row0.xyz, (uv, 1)), dot(row1.xyz, (uv, 1))) (KHR_texture_transform); row0.w = which
+// TEXCOORD set (0 or 1).
+struct alignas(16) UvTransform {
+  float row0[4];
+  float row1[4];
+};
+static_assert(sizeof(UvTransform) == 32);
+
+inline constexpr uint32_t kTextureSlots = 5;  // base colour, metallic-roughness, normal, emissive, occlusion
+
 // binding 1, storage, std430: one per scene material, holding the lobe (or the BRDF parameters) of its (model, n)
-// coefficient set.
+// coefficient set, and what the textured shader reads (shade.frag reads base_color, lobe, brdf and emissive).
 struct alignas(16) Material {
   float base_color[4];   // rgb linear base colour; a = specular scale (1, or (n+2)/2 with --normalize)
   gpu::LobeParams lobe;  // FcombLobe
   float brdf[4];         // cook_torrance: alpha^2, F0, 0, 0; low_abc: A, B, C, F0; 0 for the lobe models
+  float emissive[4];     // rgb emissiveFactor; a = alphaCutoff
+  float factors[4];      // baseColorFactor alpha, roughnessFactor, normalTexture.scale, occlusionTexture.strength
+  uint32_t flags[4];     // x = 1: --normalize (the per-pixel specular scale is (n + 2) / 2)
+  UvTransform uv[kTextureSlots];
 };
 static_assert(offsetof(Material, base_color) == 0);
 static_assert(offsetof(Material, lobe) == 16);
 static_assert(offsetof(Material, brdf) == 64);
-static_assert(sizeof(Material) == 80);
+static_assert(offsetof(Material, emissive) == 80);
+static_assert(offsetof(Material, factors) == 96);
+static_assert(offsetof(Material, flags) == 112);
+static_assert(offsetof(Material, uv) == 128);
+static_assert(sizeof(Material) == 128 + 32 * kTextureSlots);
 
 // binding 2, storage, std430: one per draw instance.
 struct alignas(16) Draw {

@@ -44,8 +44,25 @@ GpuScene::GpuScene(const vk::Device& device, const Scene& scene)
           total_indices += p.indices.size();
           triangles_ += p.indices.size() / 3;
           for (std::size_t i = 0; i < p.positions.size(); ++i) {
-            v.push_back({{p.positions[i].x, p.positions[i].y, p.positions[i].z},
-                         {p.normals[i].x, p.normals[i].y, p.normals[i].z}});
+            Vertex x{{p.positions[i].x, p.positions[i].y, p.positions[i].z},
+                     {p.normals[i].x, p.normals[i].y, p.normals[i].z},
+                     {0.0f, 0.0f},
+                     {0.0f, 0.0f},
+                     {1.0f, 1.0f, 1.0f, 1.0f},
+                     {1.0f, 0.0f, 0.0f, 1.0f}};
+            for (int set = 0; set < 2; ++set) {
+              if (p.texcoords[set].empty()) continue;
+              float* uv = set == 0 ? x.uv0 : x.uv1;
+              uv[0] = p.texcoords[set][i].x;
+              uv[1] = p.texcoords[set][i].y;
+            }
+            if (!p.colors.empty()) {
+              for (int c = 0; c < 4; ++c) x.color[c] = p.colors[i][c];
+            }
+            if (!p.tangents.empty()) {
+              for (int c = 0; c < 4; ++c) x.tangent[c] = p.tangents[i][c];
+            }
+            v.push_back(x);
           }
         }
         return upload(device, v, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);

@@ -1,4 +1,5 @@
-// The scene's geometry on the device: one interleaved vertex buffer (position, normal) and one index buffer for
+// The scene's geometry on the device: one interleaved vertex buffer (position, normal, two uv sets, colour,
+// tangent; defaults where the file has none) and one index buffer for
 // every primitive, plus the per-instance Draws block. Uploaded once and shared by every model's render.
 #pragma once
 
@@ -14,8 +15,13 @@ namespace fcomb::render {
 struct Vertex {
   float position[3];
   float normal[3];
+  float uv0[2];
+  float uv1[2];
+  float color[4];    // linear RGBA, 1 without COLOR_0
+  float tangent[4];  // xyz, w = bitangent sign; (1, 0, 0, 1) without TANGENT (then unused)
 };
-static_assert(sizeof(Vertex) == 24);
+static_assert(sizeof(Vertex) == 72);
+static_assert(offsetof(Vertex, uv0) == 24 && offsetof(Vertex, color) == 40 && offsetof(Vertex, tangent) == 56);
 
 struct PrimitiveRange {
   uint32_t first_index = 0;

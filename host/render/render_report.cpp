@@ -36,6 +36,9 @@ nlohmann::json scene_json(const Scene& scene) {
           {"triangles_unique", triangles},
           {"triangles_drawn", drawn},
           {"materials", scene.materials.size()},
+          {"textures", scene.textures.size()},
+          {"images", scene.images.size()},
+          {"samplers", scene.samplers.size()},
           {"bounds", {{"min", vec3(scene.bounds.min)}, {"max", vec3(scene.bounds.max)}}},
           {"warnings", scene.warnings}};
 }
@@ -93,7 +96,34 @@ nlohmann::json plan_json(const Scene& scene, const ShadingPlan& plan) {
          {"base_color",
           {scene.materials[i].base_color.r, scene.materials[i].base_color.g, scene.materials[i].base_color.b}}});
   }
-  return {{"pipelines", pipelines}, {"coefficient_sets", sets}, {"materials", materials}};
+  nlohmann::json variants = nlohmann::json::array();
+  for (const DrawVariant& v : plan.variants) {
+    variants.push_back({{"model", v.model.name},
+                        {"features", feature_names(v.features)},
+                        {"fcomb_features", v.features},
+                        {"culling", to_string(v.culling)},
+                        {"shader", v.features == 0 ? "shade.frag" : "shade_textured.frag"}});
+  }
+  for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+    const Material& m = scene.materials[i];
+    nlohmann::json tex = nlohmann::json::array();
+    if (m.base_color_texture) tex.push_back("baseColor");
+    if (m.metallic_roughness_texture) tex.push_back("metallicRoughness");
+    if (m.normal_texture) tex.push_back("normal");
+    if (m.emissive_texture) tex.push_back("emissive");
+    if (m.occlusion_texture) tex.push_back("occlusion");
+    materials[i]["textures"] = tex;
+    materials[i]["n_per_pixel"] = static_cast<bool>(plan.per_pixel_n[i]);
+    materials[i]["alpha_mode"] = m.alpha_mode == AlphaMode::mask    ? "MASK"
+                                 : m.alpha_mode == AlphaMode::blend ? "BLEND (drawn opaque)"
+                                                                    : "OPAQUE";
+    materials[i]["double_sided"] = m.double_sided;
+  }
+  return {{"pipelines", pipelines},
+          {"variants", variants},
+          {"coefficient_sets", sets},
+          {"materials", materials},
+          {"warnings", plan.warnings}};
 }
 
 nlohmann::json device_json(const vk::Device& device) {
@@ -109,6 +139,10 @@ std::string describe_plan(const Scene& scene, const ShadingPlan& plan) {
   for (const ShadingModel& m : plan.pipelines) {
     out += fmt::format("pipeline: {} (FCOMB_MODEL = {})\n", m.name, m.glsl_id);
   }
+  for (const DrawVariant& v : plan.variants) {
+    out += fmt::format("variant: {} features {} ({}), culling {}\n", v.model.name, feature_names(v.features),
+                       v.features == 0 ? "shade.frag, no texture set" : "shade_textured.frag", to_string(v.culling));
+  }
   for (const CoefficientSet& s : plan.sets) {
     const auto& p = s.params;
     out += fmt::format(
@@ -117,9 +151,10 @@ std::string describe_plan(const Scene& scene, const ShadingPlan& plan) {
         s.model.name, s.n, to_string(s.source), p.cubic[0], p.cubic[1], p.cubic[2], p.cubic[3], p.shape[1], p.shape[2]);
   }
   for (std::size_t i = 0; i < scene.materials.size(); ++i) {
-    out += fmt::format("material '{}': {} n = {} (from {})\n", scene.materials[i].name,
+    out += fmt::format("material '{}': {} n = {} (from {}{})\n", scene.materials[i].name,
                        plan.sets[plan.material_set[i]].model.name, plan.shininess[i].n,
-                       to_string(plan.shininess[i].origin));
+                       to_string(plan.shininess[i].origin),
+                       plan.per_pixel_n[i] ? "; per pixel from metallicRoughnessTexture" : "");
   }
   return out;
 }

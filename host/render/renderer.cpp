@@ -1,5 +1,6 @@
 #include "render/renderer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -14,7 +15,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-vk::PipelineLayoutDesc layout_desc() {
+vk::PipelineLayoutDesc layout_desc(uint32_t texture_sets = 0) {
   vk::PipelineLayoutDesc d;
   d.bindings = {
       {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT},  // Frame
@@ -24,7 +25,16 @@ vk::PipelineLayoutDesc layout_desc() {
   d.push_constant_size = sizeof(gpu_layout::PushConstants);
   d.push_constant_stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   d.max_sets = 1;
+  if (texture_sets > 0) {
+    d.image_bindings = gpu_layout::kTextureSlots;
+    d.max_image_sets = texture_sets;
+  }
   return d;
+}
+
+// One texture set per material (a featured draw of an untextured material binds the all-white set of its material).
+uint32_t texture_set_count(const Scene& scene) {
+  return static_cast<uint32_t>(std::max<std::size_t>(scene.materials.size(), 1));
 }
 
 void put_matrix(float (&dst)[16], const glm::dmat4& m) {
@@ -45,45 +55,89 @@ Renderer::Renderer(const vk::Device& device, const Scene& scene, uint32_t width,
       materials_(vk::Buffer::host_visible(
           device, std::max<std::size_t>(scene.materials.size(), 1) * sizeof(gpu_layout::Material),
           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT)),
+      textures_(device, scene),
       layout_(device, layout_desc()),
+      textured_layout_(device, layout_desc(texture_set_count(scene))),
       vertex_(device, gpu::embedded_spirv("mesh.vert.spv")),
-      fragment_(device, gpu::embedded_spirv("shade.frag.spv")) {
+      fragment_(device, gpu::embedded_spirv("shade.frag.spv")),
+      textured_vertex_(device, gpu::embedded_spirv("mesh_textured.vert.spv")),
+      textured_fragment_(device, gpu::embedded_spirv("shade_textured.frag.spv")) {
   set_ = layout_.allocate_set({frame_, materials_, gpu_scene_.draws()});
+  textured_set_ = textured_layout_.allocate_set({frame_, materials_, gpu_scene_.draws()});
   if (device.timestamp_valid_bits() > 0) timestamps_.emplace(device, 2);
 }
 
 Renderer::~Renderer() = default;
 
-const vk::GraphicsPipeline& Renderer::pipeline(const ShadingModel& model) {
-  auto it = pipelines_.find(model.glsl_id);
+const vk::GraphicsPipeline& Renderer::pipeline(const DrawVariant& v) {
+  auto it = pipelines_.find(v.key());
   if (it != pipelines_.end()) return *it->second.second;
   const auto start = Clock::now();
+  const bool featured = v.features != 0;
   vk::GraphicsPipelineDesc d;
   d.vertex_bindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   d.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
                          {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)}};
-  d.cull_mode = VK_CULL_MODE_NONE;  // double-sided materials; shade.frag flips back-face normals
-  // glTF front faces are counter-clockwise; perspective_vulkan's y flip keeps them counter-clockwise in
-  // Vulkan's framebuffer convention.
+  if (featured) {
+    d.vertex_attributes.push_back({2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv0)});
+    d.vertex_attributes.push_back({3, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv1)});
+    d.vertex_attributes.push_back({4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, color)});
+    d.vertex_attributes.push_back({5, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)});
+  }
+  // glTF front faces are counter-clockwise; perspective_vulkan's y flip keeps them counter-clockwise in Vulkan's
+  // framebuffer convention. A mirroring transform flips the winding (glTF 2.0 specification 3.7.4: a negative
+  // determinant makes front faces clockwise), so its outside faces reach the rasterizer as "back" faces: that variant
+  // culls the "front" ones instead. The front-face convention itself stays, so gl_FrontFacing and `facing` in the
+  // shaders mean what they mean for every draw. Double-sided materials draw both sides; the shaders flip back-face
+  // normals.
+  d.cull_mode = v.culling == Culling::none   ? VK_CULL_MODE_NONE
+                : v.culling == Culling::back ? VK_CULL_MODE_BACK_BIT
+                                             : VK_CULL_MODE_FRONT_BIT;
   d.front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-  d.spec.add(0, static_cast<int32_t>(model.glsl_id));  // FCOMB_MODEL
-  auto p = std::make_unique<vk::GraphicsPipeline>(device_, layout_, targets_.pass(), vertex_, fragment_, d);
+  d.spec.add(0, static_cast<int32_t>(v.model.glsl_id));           // FCOMB_MODEL
+  if (featured) d.spec.add(1, static_cast<int32_t>(v.features));  // FCOMB_FEATURES
+  auto p = featured ? std::make_unique<vk::GraphicsPipeline>(device_, textured_layout_, targets_.pass(),
+                                                             textured_vertex_, textured_fragment_, d)
+                    : std::make_unique<vk::GraphicsPipeline>(device_, layout_, targets_.pass(), vertex_, fragment_, d);
   pending_pipeline_ms_ += ms_since(start);
-  auto& slot = pipelines_[model.glsl_id];
-  slot = {model, std::move(p)};
+  auto& slot = pipelines_[v.key()];
+  slot = {v, std::move(p)};
   return *slot.second;
+}
+
+VkDescriptorSet Renderer::texture_set(uint32_t material) {
+  auto it = texture_sets_.find(material);
+  if (it != texture_sets_.end()) return it->second;
+  const auto& images = textures_.material_images(material);
+  const VkDescriptorSet set = textured_layout_.allocate_image_set({images.begin(), images.end()});
+  texture_sets_[material] = set;
+  return set;
 }
 
 std::vector<ShadingModel> Renderer::built_pipelines() const {
   std::vector<ShadingModel> out;
-  for (const auto& [id, entry] : pipelines_) out.push_back(entry.first);
+  for (const auto& [key, entry] : pipelines_) {
+    if (std::find(out.begin(), out.end(), entry.first.model) == out.end()) out.push_back(entry.first.model);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<DrawVariant> Renderer::built_variants() const {
+  std::vector<DrawVariant> out;
+  for (const auto& [key, entry] : pipelines_) out.push_back(entry.first);
   return out;
 }
 
 RenderOutput Renderer::render(const FrameSettings& frame, const ShadingPlan& plan) {
   pending_pipeline_ms_ = 0.0;
   std::vector<const vk::GraphicsPipeline*> pipelines;
-  for (const ShadingModel& m : plan.pipelines) pipelines.push_back(&pipeline(m));
+  std::vector<VkDescriptorSet> texture_sets(scene_.instances.size(), VK_NULL_HANDLE);
+  for (const DrawVariant& v : plan.variants) pipelines.push_back(&pipeline(v));
+  for (std::size_t i = 0; i < scene_.instances.size(); ++i) {
+    if (plan.variants[plan.instance_variant[i]].features != 0)
+      texture_sets[i] = texture_set(scene_.instances[i].material);
+  }
 
   gpu_layout::FrameUniforms u{};
   put_matrix(u.view_proj, frame.view.view_projection());
@@ -110,19 +164,26 @@ RenderOutput Renderer::render(const FrameSettings& frame, const ShadingPlan& pla
     const VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cb, 0, 1, &vb, &offset);
     vkCmdBindIndexBuffer(cb, gpu_scene_.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
-    layout_.bind_set(cb, set_);
-    // Grouped by pipeline: one bind per model, then every instance whose material uses it.
-    for (std::size_t p = 0; p < plan.pipelines.size(); ++p) {
+    // Grouped by pipeline: one bind per variant, then every instance that uses it.
+    for (std::size_t p = 0; p < plan.variants.size(); ++p) {
+      const bool featured = plan.variants[p].features != 0;
+      const vk::PipelineLayout& layout = featured ? textured_layout_ : layout_;
       pipelines[p]->bind(cb);
+      layout.bind_set(cb, featured ? textured_set_ : set_);
       vk::GraphicsPipeline::set_viewport(cb, extent);
+      VkDescriptorSet bound = VK_NULL_HANDLE;
       for (std::size_t i = 0; i < scene_.instances.size(); ++i) {
+        if (plan.instance_variant[i] != p) continue;
         const DrawInstance& inst = scene_.instances[i];
-        if (!(plan.sets[plan.material_set[inst.material]].model == plan.pipelines[p])) continue;
+        if (featured && texture_sets[i] != bound) {
+          layout.bind_image_set(cb, texture_sets[i]);
+          bound = texture_sets[i];
+        }
         gpu_layout::PushConstants pc;
         pc.draw = static_cast<uint32_t>(i);
         pc.material = inst.material;
         pc.facing = gpu_scene_.facing()[i];
-        layout_.push(cb, pc);
+        layout.push(cb, pc);
         const PrimitiveRange& r = gpu_scene_.ranges()[inst.primitive];
         vkCmdDrawIndexed(cb, r.index_count, 1, r.first_index, r.vertex_offset, 0);
       }

@@ -1,6 +1,9 @@
-// Draws a loaded scene offscreen with one graphics pipeline per specular model (the FCOMB_MODEL specialization
-// constant of shade.frag) and reads the linear float result back. Geometry, targets, layout and descriptor set are
-// made once; pipelines are built on first use and cached, so `compare` renders every model in one session.
+// Draws a loaded scene offscreen with one graphics pipeline per draw variant the plan lists (specular model =
+// FCOMB_MODEL, shader features = FCOMB_FEATURES, culling; shading_plan.hpp) and reads the linear float result back.
+// Draws without features use mesh.vert + shade.frag on a layout with no texture set; the others mesh_textured.vert
+// + shade_textured.frag with one texture set per textured material. Geometry, textures, targets, layouts and
+// descriptor sets are made once; pipelines are built on first use and cached, so `compare` renders every model in
+// one session.
 #pragma once
 
 #include <array>
@@ -17,6 +20,7 @@
 #include "render/camera.hpp"
 #include "render/float_image.hpp"
 #include "render/gpu_scene.hpp"
+#include "render/gpu_textures.hpp"
 #include "render/lighting.hpp"
 #include "render/render_targets.hpp"
 #include "render/shading_plan.hpp"
@@ -54,10 +58,13 @@ class Renderer {
 
   const RenderTargets& targets() const { return targets_; }
   const GpuScene& gpu_scene() const { return gpu_scene_; }
-  std::vector<ShadingModel> built_pipelines() const;  // ascending GLSL id
+  const GpuTextures& textures() const { return textures_; }
+  std::vector<ShadingModel> built_pipelines() const;  // distinct models, ascending GLSL id
+  std::vector<DrawVariant> built_variants() const;    // ascending
 
  private:
-  const vk::GraphicsPipeline& pipeline(const ShadingModel& model);
+  const vk::GraphicsPipeline& pipeline(const DrawVariant& variant);
+  VkDescriptorSet texture_set(uint32_t material);
 
   const vk::Device& device_;
   const Scene& scene_;
@@ -65,11 +72,18 @@ class Renderer {
   GpuScene gpu_scene_;
   vk::Buffer frame_;
   vk::Buffer materials_;
-  vk::PipelineLayout layout_;
+  GpuTextures textures_;
+  vk::PipelineLayout layout_;           // set 0 only: draws without features
+  vk::PipelineLayout textured_layout_;  // set 0 + the texture set
   VkDescriptorSet set_ = VK_NULL_HANDLE;
+  VkDescriptorSet textured_set_ = VK_NULL_HANDLE;     // the same buffers, allocated from textured_layout_
+  std::map<uint32_t, VkDescriptorSet> texture_sets_;  // per material, made on first use
   vk::ShaderModule vertex_;
   vk::ShaderModule fragment_;
-  std::map<int, std::pair<ShadingModel, std::unique_ptr<vk::GraphicsPipeline>>> pipelines_;
+  vk::ShaderModule textured_vertex_;
+  vk::ShaderModule textured_fragment_;
+  std::map<std::tuple<int, uint32_t, uint32_t>, std::pair<DrawVariant, std::unique_ptr<vk::GraphicsPipeline>>>
+      pipelines_;
   std::optional<vk::TimestampQueries> timestamps_;
   double pending_pipeline_ms_ = 0.0;
 };

@@ -33,16 +33,72 @@ struct MeshPrimitive {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;  // from the file, or generated (area-weighted) when it had none
   std::vector<uint32_t> indices;   // 3 per triangle
+  // Optional attributes (gltf_attributes.hpp): empty when the file has none, else one per position, finite.
+  std::vector<glm::vec2> texcoords[2];  // TEXCOORD_0, TEXCOORD_1
+  std::vector<glm::vec4> colors;        // COLOR_0 as linear RGBA (alpha 1 for VEC3)
+  std::vector<glm::vec4> tangents;      // TANGENT: xyz unit, w = +-1 (bitangent sign)
   bool generated_normals = false;
   Bounds bounds;  // local space
 };
 
+// KHR_texture_transform as the 3x3 uv matrix it defines (translation * rotation * scale), rows 0 and 1.
+struct UvTransform {
+  glm::vec3 row0{1.0f, 0.0f, 0.0f};
+  glm::vec3 row1{0.0f, 1.0f, 0.0f};
+};
+
+// A material's reference to Scene::textures: which texture, which TEXCOORD_n, and its transform.
+struct TextureRef {
+  uint32_t texture = 0;
+  uint32_t texcoord = 0;  // 0 or 1
+  UvTransform transform;
+  float scale = 1.0f;  // normalTexture.scale, occlusionTexture.strength; 1 otherwise
+};
+
+enum class AlphaMode { opaque, mask, blend };
+
 struct Material {
   std::string name;
-  glm::vec3 base_color{1.0f};        // linear, from pbrMetallicRoughness.baseColorFactor (alpha ignored: opaque)
-  double roughness = 1.0;            // glTF roughnessFactor, default 1
+  glm::vec3 base_color{1.0f};  // linear, from pbrMetallicRoughness.baseColorFactor
+  float alpha = 1.0f;          // baseColorFactor's alpha (used by MASK; BLEND renders opaque, docs/rendering.md)
+  double roughness = 1.0;      // glTF roughnessFactor, default 1
+  glm::vec3 emissive{0.0f};    // emissiveFactor
+  AlphaMode alpha_mode = AlphaMode::opaque;
+  float alpha_cutoff = 0.5f;
+  bool double_sided = false;                             // false: back faces are culled
+  std::optional<TextureRef> base_color_texture;          // sRGB
+  std::optional<TextureRef> metallic_roughness_texture;  // roughness in G, linear
+  std::optional<TextureRef> normal_texture;              // tangent space, linear
+  std::optional<TextureRef> emissive_texture;            // sRGB
+  std::optional<TextureRef> occlusion_texture;           // R, linear
+  bool has_textures() const {
+    return base_color_texture || metallic_roughness_texture || normal_texture || emissive_texture || occlusion_texture;
+  }
   std::optional<double> shininess;   // extras.fcomb.shininess when present
   std::optional<std::string> model;  // extras.fcomb.model when present (a model name, checked later)
+};
+
+// glTF sampler state (the spec's GL enums): magFilter 9728 NEAREST / 9729 LINEAR, minFilter adds the 9984..9987
+// mipmap modes, wrap 33071 CLAMP_TO_EDGE / 33648 MIRRORED_REPEAT / 10497 REPEAT. 0: the sampler left it undefined.
+struct Sampler {
+  int mag_filter = 0;
+  int min_filter = 0;
+  int wrap_s = 10497;
+  int wrap_t = 10497;
+  bool operator==(const Sampler&) const = default;
+};
+
+// A decoded image: RGBA, 8 bits per channel, rows top to bottom (glTF uv (0, 0) is the top-left texel).
+struct TextureImage {
+  std::string name;  // "image N 'uri'" for messages
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<uint8_t> rgba;
+};
+
+struct Texture {
+  uint32_t image = 0;    // index into Scene::images
+  uint32_t sampler = 0;  // index into Scene::samplers
 };
 
 // One primitive placed in the world by its node's accumulated transform.
@@ -80,6 +136,9 @@ struct Scene {
   std::string name;  // file stem, used for output names
   std::vector<MeshPrimitive> primitives;
   std::vector<Material> materials;
+  std::vector<Texture> textures;     // only those a material references
+  std::vector<TextureImage> images;  // decoded, only those a texture references
+  std::vector<Sampler> samplers;     // distinct, only those a texture references
   std::vector<DrawInstance> instances;
   std::vector<Light> lights;          // empty: the renderer adds its default key light
   std::optional<Camera> camera;       // the first perspective camera node in traversal order

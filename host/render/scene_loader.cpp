@@ -16,11 +16,14 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
+#include "render/gltf_attributes.hpp"
 #include "render/gltf_json_bounds.hpp"
+#include "render/gltf_materials.hpp"
 #include "render/gltf_schema_check.hpp"
 #include "render/input_error.hpp"
 #include "render/mesh_validation.hpp"
 #include "render/normal_generation.hpp"
+#include "render/texture_decode.hpp"
 
 namespace fcomb::render {
 namespace {
@@ -33,11 +36,6 @@ std::string one_line(std::string text) {
   std::replace(text.begin(), text.end(), '\n', ' ');
   while (!text.empty() && text.back() == ' ') text.pop_back();
   return text;
-}
-
-// Texture images are not used: accept them undecoded so a missing codec or a huge texture costs nothing.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
-  return true;
 }
 
 // The scene file's bytes, read once: the bounds and schema checks and tinygltf all see these same bytes (a file
@@ -153,7 +151,8 @@ tinygltf::Model parse_file(const std::filesystem::path& path, std::vector<std::f
                                  std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
   }
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skip_image, nullptr);
+  ImageDecodeContext images;  // images are decoded as tinygltf meets them (texture_decode.hpp)
+  loader.SetImageLoader(decode_gltf_image, &images);
   FolderJail jail;
   jail.scene = std::filesystem::weakly_canonical(path, ec);
   if (!ec) jail.root = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec).parent_path(), ec);
@@ -162,6 +161,7 @@ tinygltf::Model parse_file(const std::filesystem::path& path, std::vector<std::f
   const SceneBytes bytes = read_scene_bytes(path);
   check_raw_json(bytes, path.string());
   tinygltf::Model model;
+  images.model = &model;
   std::string err;
   std::string warn;
   // The folder tinygltf resolves relative URIs against, as its LoadASCIIFromFile would derive it from the name.
@@ -323,7 +323,7 @@ std::optional<Camera> read_camera(const tinygltf::Camera& c, std::size_t index, 
 
 class Builder {
  public:
-  Builder(const tinygltf::Model& model, Scene& scene) : model_(model), scene_(scene) {}
+  Builder(const tinygltf::Model& model, Scene& scene) : model_(model), scene_(scene), textures_(model, scene) {}
 
   void add_node(int index, const glm::dmat4& parent, int depth, std::set<int>& path) {
     if (index < 0 || static_cast<std::size_t>(index) >= model_.nodes.size()) {
@@ -435,6 +435,7 @@ class Builder {
       out.normals = smooth_normals(out.positions, out.indices);
       out.generated_normals = true;
     }
+    read_optional_attributes(model_, prim, out, scene_.warnings);
     for (const glm::vec3& v : out.positions) out.bounds.extend(glm::dvec3(v));
     const auto index = static_cast<uint32_t>(scene_.primitives.size());
     scene_.primitives.push_back(std::move(out));
@@ -449,7 +450,9 @@ class Builder {
     if (auto it = material_index_.find(index); it != material_index_.end()) return it->second;
     Material m;
     if (index >= 0) {
-      m = read_material(model_.materials[static_cast<std::size_t>(index)], static_cast<std::size_t>(index));
+      const tinygltf::Material& g = model_.materials[static_cast<std::size_t>(index)];
+      m = read_material(g, static_cast<std::size_t>(index));
+      textures_.read(g, fmt::format("material {}{}", index, g.name.empty() ? "" : " '" + g.name + "'"), m);
     } else {
       m.name = "default";  // the glTF default material: white, roughness 1
     }
@@ -464,6 +467,7 @@ class Builder {
   std::map<std::pair<std::size_t, std::size_t>, uint32_t> primitive_index_;
   std::map<int, uint32_t> material_index_;
   std::set<int> visited_;
+  MaterialTextureReader textures_;
 };
 
 std::vector<int> root_nodes(const tinygltf::Model& model) {

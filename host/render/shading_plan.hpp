@@ -3,11 +3,14 @@
 #pragma once
 
 #include <optional>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "analysis/error_budget.hpp"
 #include "models/coeff_source.hpp"
 #include "render/gpu_layout.hpp"
+#include "render/material_features.hpp"
 #include "render/scene.hpp"
 #include "render/shading_model.hpp"
 #include "render/shininess_mapping.hpp"
@@ -27,12 +30,31 @@ struct ShadingOptions {
   std::vector<ModelCost> costs = default_model_costs();
 };
 
+// One graphics pipeline: a model, the shader features its draws use (0: shade.frag, no texture set), and culling.
+struct DrawVariant {
+  ShadingModel model;
+  uint32_t features = 0;
+  Culling culling = Culling::none;
+  auto key() const { return std::make_tuple(model.glsl_id, features, static_cast<uint32_t>(culling)); }
+  bool operator==(const DrawVariant& o) const { return key() == o.key(); }
+  bool operator<(const DrawVariant& o) const { return key() < o.key(); }
+};
+
 struct ShadingPlan {
   std::vector<CoefficientSet> sets;       // distinct (model, n), in first-use order
   std::vector<uint32_t> material_set;     // per scene material: index into sets
   std::vector<Shininess> shininess;       // per scene material: n and where it came from
   std::vector<ShadingModel> pipelines;    // distinct models, ascending GLSL id: one pipeline each
   std::vector<gpu_layout::Material> gpu;  // per scene material
+  // Per scene material: whether its metallicRoughnessTexture drives n per pixel (the model has a per-pixel form,
+  // material_features.hpp, and neither --shininess nor extras.fcomb.shininess fixes n). Where it does, `shininess`
+  // and the set hold the roughnessFactor's n, which the shader replaces.
+  std::vector<bool> per_pixel_n;
+  // What the plan could not honour (a roughness texture under a model without a per-pixel form, BLEND drawn
+  // opaque), for stderr and the render JSON.
+  std::vector<std::string> warnings;
+  std::vector<DrawVariant> variants;       // distinct, ascending: exactly the pipelines the draws need
+  std::vector<uint32_t> instance_variant;  // per scene instance: index into variants
 };
 
 // Throws InputError for an unknown extras.fcomb.model or an out-of-range shininess, fcomb::DomainError for a

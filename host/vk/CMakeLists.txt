@@ -16,6 +16,7 @@ add_library(fcomb_vk STATIC
   src/pipeline_layout.cpp
   src/queries.cpp
   src/render_pass.cpp
+  src/sampler.cpp
   src/semaphore.cpp
   src/shader.cpp
   src/surface.cpp

@@ -25,11 +25,22 @@ layout(std140, set = 0, binding = 0) uniform Frame {
   RenderLight lights[RENDER_MAX_LIGHTS];
 } frame;
 
+struct RenderUvTransform {
+  vec4 row0;  // w: TEXCOORD set
+  vec4 row1;
+};
+
+#define RENDER_TEXTURE_SLOTS 5
+
 struct RenderMaterial {
   vec4 base_color;  // rgb; a = specular scale
   FcombLobe lobe;
   vec4 brdf;        // the physically based models' parameters (fcomb/brdf.glsl): Cook-Torrance (alpha^2, F0, 0, 0),
                     // Löw ABC (A, B, C, F0); zero for the lobe models
+  vec4 emissive;    // rgb emissiveFactor; a = alphaCutoff
+  vec4 factors;     // baseColorFactor alpha, roughnessFactor, normal scale, occlusion strength
+  uvec4 flags;      // x = 1: --normalize
+  RenderUvTransform uv[RENDER_TEXTURE_SLOTS];  // base colour, metallic-roughness, normal, emissive, occlusion
 };
 
 layout(std430, set = 0, binding = 1) readonly buffer Materials {

@@ -478,10 +478,10 @@ def main():
          "'./sub/../quad.bin' stays inside the folder")
     good("shininess_extras.gltf", set_(["materials", 0, "extras"], {"fcomb": {"shininess": 200, "model": "f_kub"}}),
          "extras.fcomb.shininess and model")
-    good("ignored_texture.gltf", lambda d: d.update({
+    case("broken_texture_image.gltf", lambda d: d.update({
         "images": [{"uri": "data:image/png;base64,AAAA"}], "textures": [{"source": 0}],
         "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]}),
-         "a texture with a broken image (textures are not decoded)")
+         "image 0: not a PNG or JPEG", "a texture whose image is not a PNG or JPEG (images are decoded)")
     good("huge_position.gltf", lambda d: None,
          "positions of +-3e38: finite float32, so valid glTF; the GPU overflows to an empty image, never NaN pixels",
          pos=[(-3e38, -3e38, 0), (3e38, -3e38, 0), (3e38, 3e38, 0), (-3e38, 3e38, 0)])

@@ -2,7 +2,7 @@
 # malformed input, the compare outputs.
 include(GoogleTest)
 
-add_library(fcomb_render_test_scenes STATIC test_scenes.cpp)
+add_library(fcomb_render_test_scenes STATIC test_scenes.cpp test_textured_scenes.cpp)
 target_link_libraries(fcomb_render_test_scenes PUBLIC nlohmann_json::nlohmann_json)
 
 add_executable(fcomb_make_test_scenes make_test_scenes.cpp)
@@ -14,9 +14,13 @@ add_executable(fcomb_render_tests
   scene_loader_test.cpp
   gltf_json_bounds_test.cpp
   image_tools_test.cpp
+  texture_render_test.cpp
 )
 target_link_libraries(fcomb_render_tests PRIVATE fcomb_render fcomb_render_test_scenes GTest::gtest_main)
 target_include_directories(fcomb_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # lavapipe_fixture.hpp
+# The shared glTF sample Cube beside the checkout (not part of the project): its test skips when it is absent.
+target_compile_definitions(fcomb_render_tests PRIVATE
+  FCOMB_SHARED_CUBE="${PROJECT_SOURCE_DIR}/../shared/scenes/Cube/Cube.gltf")
 fcomb_discover_vulkan_tests(fcomb_render_tests PREFIX "render." TIMEOUT 300)
 
 # The render and compare commands end to end: exit codes, one-line errors, determinism, compare outputs.

@@ -1,10 +1,13 @@
 // Writes the scenes render_cli_test.sh uses into a folder: sphere.gltf, sphere.glb, spheres.gltf (four shininess
 // values), nonormals.gltf, and the malformed ones (bad_json.gltf, lines.gltf, no_position.gltf, index_range.gltf,
-// accessor_range.gltf, nan.gltf).
+// accessor_range.gltf, nan.gltf); textured.gltf (checker base colour, roughness texture, MASK) and the bad-image
+// ones (missing_image.gltf, corrupt_image.gltf, huge_image.gltf, whose tex0.png is absent, garbled or claims a
+// 20000-pixel side).
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <optional>
 
 #include "test_scenes.hpp"
 
@@ -52,5 +55,34 @@ int main(int argc, char** argv) {
   const float q = std::numeric_limits<float>::quiet_NaN();
   std::memcpy(nan.bin.data() + 12 * 5, &q, 4);
   write_gltf(dir / "nan.gltf", nan);
+
+  QuadSceneDesc textured;
+  TestImage checker = TestImage::solid(2, 2, {255, 0, 0, 255});
+  checker.set(1, 0, {0, 255, 0, 255});
+  checker.set(0, 1, {0, 0, 255, 0});  // transparent: cut out by MASK
+  textured.base_color_texture = QuadTexture{checker};
+  textured.metallic_roughness_texture = QuadTexture{TestImage::solid(2, 2, {0, 100, 0, 255})};
+  textured.alpha_mode = "MASK";
+  textured.roughness = 1.0;
+  write_quad_scene(dir / "textured.gltf", quad_scene(textured));
+  std::filesystem::create_directories(dir / "bad");
+  auto bad_image = [&](const char* name, const std::string& prefix, const std::optional<std::vector<uint8_t>>& bytes) {
+    QuadSceneDesc d = textured;
+    d.source = ImageSource::external_file;
+    d.image_prefix = prefix;
+    QuadScene scene = quad_scene(d);
+    scene.files.resize(1);  // only the base colour image is damaged; the roughness image is absent too
+    if (bytes) {
+      scene.files[0].second = *bytes;
+    } else {
+      scene.files.clear();
+    }
+    write_quad_scene(dir / "bad" / name, scene);
+  };
+  bad_image("missing_image.gltf", "missing", std::nullopt);
+  std::vector<uint8_t> corrupt = encode_png(checker);
+  for (std::size_t i = 33; i < corrupt.size(); ++i) corrupt[i] ^= 0xa5;
+  bad_image("corrupt_image.gltf", "corrupt", corrupt);
+  bad_image("huge_image.gltf", "huge", png_header_only(20000, 20000));
   return 0;
 }

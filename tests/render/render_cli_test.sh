@@ -71,6 +71,31 @@ expect 2 "f_kub has no fit" -- render "$s/sphere.gltf" --out "$tmp/x.png" --sour
 expect 2 "missing --out" -- render "$s/sphere.gltf"
 [ ! -e "$tmp/x.png" ] || fail "a rejected render wrote an image"
 
+# Textured materials: one pipeline for the one feature combination used, listed in the JSON; bad images exit 2 and
+# name the image.
+expect 0 "textured" -- render "$s/textured.gltf" --out "$tmp/t.png" "${small[@]}" --model blinn_phong --verbose \
+  --json "$tmp/t.json"
+grep -q "variant: blinn_phong features base_color_texture+roughness_texture+alpha_mask" "$tmp/err" ||
+  fail "textured: --verbose does not list the variant"
+python3 -c "
+import json
+j = json.load(open('$tmp/t.json'))
+assert j['validation_messages'] == 0
+v = j['shading']['variants']
+assert [x['features'] for x in v] == ['base_color_texture+roughness_texture+alpha_mask'], v
+assert v[0]['culling'] == 'back' and v[0]['shader'] == 'shade_textured.frag', v
+m = j['shading']['materials'][0]
+assert m['textures'] == ['baseColor', 'metallicRoughness'] and m['n_per_pixel'] and m['alpha_mode'] == 'MASK', m
+assert j['scene']['images'] == 2 and j['scene']['samplers'] == 1, j['scene']
+" || fail "textured render JSON"
+expect 0 "textured, no per-pixel form" -- render "$s/textured.gltf" --out "$tmp/t2.png" "${small[@]}" --model f_kub
+grep -q "f_kub has no per-pixel form" "$tmp/err" || fail "textured f_kub: no warning about the roughness texture"
+for bad in missing corrupt huge; do
+  expect 2 "$bad image" -- render "$s/bad/${bad}_image.gltf" --out "$tmp/x.png"
+  grep -q "image 0 '${bad}0.png'" "$tmp/err" || { fail "$bad image: the message does not name the image"; cat "$tmp/err"; }
+done
+[ ! -e "$tmp/x.png" ] || fail "a rejected textured render wrote an image"
+
 # compare: every file, <scene>_metrics.json parses, the reference's own metrics are 0.
 expect 0 "compare" -- compare "$s/spheres.gltf" --out "$tmp/cmp" --width 160 --height 64 --validation
 for m in blinn_phong f_kv f_kub f_comb; do

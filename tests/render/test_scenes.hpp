@@ -45,3 +45,63 @@ void write_glb(const std::filesystem::path& path, const GltfDoc& doc);
 SphereSceneDesc standard_sphere();
 
 }  // namespace fcomb::render::test
+
+namespace fcomb::render::test {
+
+// An RGBA8 image, rows top to bottom, and an uncompressed (stored-deflate) PNG of it, so the tests need no encoder.
+struct TestImage {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<uint8_t> rgba;
+  static TestImage solid(uint32_t w, uint32_t h, std::array<uint8_t, 4> c);
+  void set(uint32_t x, uint32_t y, std::array<uint8_t, 4> c);
+};
+std::vector<uint8_t> encode_png(const TestImage& image);
+// A PNG whose header claims width x height followed by a few bytes of image data (for the size limit's test).
+std::vector<uint8_t> png_header_only(uint32_t width, uint32_t height);
+
+// How a texture reaches the file.
+enum class ImageSource { data_uri, external_file, buffer_view };
+
+struct QuadTexture {
+  TestImage image;
+  int mag_filter = 9728;  // NEAREST: exact texel colours at known places
+  int min_filter = 9728;
+  int wrap = 10497;
+  std::optional<std::array<double, 2>> transform_offset{};  // KHR_texture_transform offset
+  std::optional<std::array<double, 2>> transform_scale{};
+  double scale = 1.0;  // normalTexture.scale
+};
+
+// A 2 x 2 quad in the z = 0 plane facing +Z (uv (0, 0) at its top-left corner, (1, 1) at the bottom-right), camera
+// on +Z at distance 3 looking at it, a directional light travelling along -Z (straight onto it).
+struct QuadSceneDesc {
+  std::array<double, 4> base_color{1.0, 1.0, 1.0, 1.0};
+  double roughness = 0.5;
+  std::optional<double> shininess{};  // extras.fcomb.shininess
+  std::array<double, 3> emissive{0.0, 0.0, 0.0};
+  std::optional<QuadTexture> base_color_texture{};
+  std::optional<QuadTexture> metallic_roughness_texture{};
+  std::optional<QuadTexture> normal_texture{};
+  std::optional<QuadTexture> emissive_texture{};
+  std::string alpha_mode = "OPAQUE";
+  double alpha_cutoff = 0.5;
+  bool double_sided = false;
+  bool tangents = false;             // TANGENT (1, 0, 0, 1)
+  bool camera_behind = false;        // camera on -Z, looking at the quad's back
+  double light_elevation_deg = 0.0;  // > 0: the light comes from above (+Y), tilted this far from the quad's normal
+  ImageSource source = ImageSource::data_uri;
+  std::string image_prefix = "tex";  // external_file: images are <prefix><n>.png
+  uint32_t subdivisions = 1;         // quads per side (a finer mesh gives the highlight per-vertex detail)
+};
+
+// The document; for ImageSource::external_file also the files to write beside it (name -> bytes).
+struct QuadScene {
+  GltfDoc doc;
+  std::vector<std::pair<std::string, std::vector<uint8_t>>> files;
+};
+QuadScene quad_scene(const QuadSceneDesc& desc);
+// Writes the .gltf (buffer as a data URI) and any external images beside it.
+void write_quad_scene(const std::filesystem::path& path, const QuadScene& scene);
+
+}  // namespace fcomb::render::test

@@ -3,7 +3,9 @@
 #include "fcomb/vk/commands.hpp"
 #include "fcomb/vk/error.hpp"
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace fcomb::vk {
 
@@ -13,6 +15,10 @@ Image::Image(const Device& device, const ImageDesc& desc) : desc_(desc) {
   if (desc.width == 0 || desc.height == 0 || desc.width > max_dim || desc.height > max_dim) {
     throw Error("Image: " + std::to_string(desc.width) + "x" + std::to_string(desc.height) + " is outside 1.." +
                     std::to_string(max_dim) + " (maxImageDimension2D of '" + device.info().name + "')",
+                VK_ERROR_FORMAT_NOT_SUPPORTED);
+  }
+  if (desc.mip_levels == 0 || desc.mip_levels > 32) {
+    throw Error("Image: mip_levels " + std::to_string(desc.mip_levels) + " is outside 1..32",
                 VK_ERROR_FORMAT_NOT_SUPPORTED);
   }
   if ((supported_sample_counts(device, desc.format, desc.usage) & desc.samples) == 0) {
@@ -26,7 +32,7 @@ Image::Image(const Device& device, const ImageDesc& desc) : desc_(desc) {
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = desc.format;
   info.extent = {desc.width, desc.height, 1};
-  info.mipLevels = 1;
+  info.mipLevels = desc.mip_levels;
   info.arrayLayers = 1;
   info.samples = desc.samples;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -59,7 +65,7 @@ Image::Image(const Device& device, const ImageDesc& desc) : desc_(desc) {
   view_info.image = image;
   view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
   view_info.format = desc.format;
-  view_info.subresourceRange = {desc.aspect, 0, 1, 0, 1};
+  view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
   VkImageView view = VK_NULL_HANDLE;
   check(vkCreateImageView(dev, &view_info, nullptr, &view), "vkCreateImageView");
   view_ = make_device_handle<VkImageView, vkDestroyImageView>(dev, view);
@@ -104,9 +110,9 @@ uint32_t texel_size(VkFormat format) {
 namespace barrier {
 namespace {
 
-void single_level(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect, VkImageLayout old_layout,
-                  VkImageLayout new_layout, VkPipelineStageFlags src_stage, VkAccessFlags src_access,
-                  VkPipelineStageFlags dst_stage, VkAccessFlags dst_access) {
+void levels(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect, uint32_t mip_levels, VkImageLayout old_layout,
+            VkImageLayout new_layout, VkPipelineStageFlags src_stage, VkAccessFlags src_access,
+            VkPipelineStageFlags dst_stage, VkAccessFlags dst_access) {
   VkImageMemoryBarrier b{};
   b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
   b.srcAccessMask = src_access;
@@ -116,7 +122,7 @@ void single_level(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect, 
   b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.image = image;
-  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  b.subresourceRange = {aspect, 0, mip_levels, 0, 1};
   vkCmdPipelineBarrier(cb, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 
@@ -125,18 +131,44 @@ void single_level(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect, 
 void image(VkCommandBuffer cb, const Image& image, VkImageLayout old_layout, VkImageLayout new_layout,
            VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
            VkAccessFlags dst_access) {
-  single_level(cb, image.handle(), image.desc().aspect, old_layout, new_layout, src_stage, src_access, dst_stage,
-               dst_access);
+  levels(cb, image.handle(), image.desc().aspect, image.desc().mip_levels, old_layout, new_layout, src_stage,
+         src_access, dst_stage, dst_access);
 }
 
 void color_image(VkCommandBuffer cb, VkImage image, VkImageLayout old_layout, VkImageLayout new_layout,
                  VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
                  VkAccessFlags dst_access) {
-  single_level(cb, image, VK_IMAGE_ASPECT_COLOR_BIT, old_layout, new_layout, src_stage, src_access, dst_stage,
-               dst_access);
+  levels(cb, image, VK_IMAGE_ASPECT_COLOR_BIT, 1, old_layout, new_layout, src_stage, src_access, dst_stage, dst_access);
 }
 
 }  // namespace barrier
+
+void copy_buffer_to_mips(VkCommandBuffer cb, const Buffer& buffer, const Image& image,
+                         std::span<const VkDeviceSize> offsets) {
+  const ImageDesc& d = image.desc();
+  if (d.samples != VK_SAMPLE_COUNT_1_BIT || d.aspect != VK_IMAGE_ASPECT_COLOR_BIT || offsets.size() != d.mip_levels) {
+    throw Error("copy_buffer_to_mips: needs a single-sample colour image and one offset per mip level");
+  }
+  if (!(buffer.usage() & VK_BUFFER_USAGE_TRANSFER_SRC_BIT)) {
+    throw Error("copy_buffer_to_mips: the buffer needs TRANSFER_SRC usage");
+  }
+  std::vector<VkBufferImageCopy> regions;
+  for (uint32_t level = 0; level < d.mip_levels; ++level) {
+    const uint32_t w = std::max(d.width >> level, 1u);
+    const uint32_t h = std::max(d.height >> level, 1u);
+    const VkDeviceSize bytes = VkDeviceSize{w} * h * texel_size(d.format);
+    if (offsets[level] > buffer.size() || bytes > buffer.size() - offsets[level]) {
+      throw Error("copy_buffer_to_mips: level " + std::to_string(level) + " runs past the buffer");
+    }
+    VkBufferImageCopy r{};
+    r.bufferOffset = offsets[level];
+    r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    r.imageExtent = {w, h, 1};
+    regions.push_back(r);
+  }
+  vkCmdCopyBufferToImage(cb, buffer.handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         static_cast<uint32_t>(regions.size()), regions.data());
+}
 
 void copy_image_to_buffer(VkCommandBuffer cb, const Image& image, VkImageLayout layout, const Buffer& buffer) {
   const ImageDesc& d = image.desc();

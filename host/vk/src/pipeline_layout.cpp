@@ -42,13 +42,46 @@ PipelineLayout::PipelineLayout(const Device& device, const PipelineLayoutDesc& d
   check(vkCreateDescriptorSetLayout(device_, &set_info, nullptr, &set_layout), "vkCreateDescriptorSetLayout");
   set_layout_ = make_device_handle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>(device_, set_layout);
 
+  std::vector<VkDescriptorSetLayout> set_layouts{set_layout};
+  if (desc.image_bindings > 0) {
+    std::vector<VkDescriptorSetLayoutBinding> image_bindings;
+    for (uint32_t i = 0; i < desc.image_bindings; ++i) {
+      VkDescriptorSetLayoutBinding b{};
+      b.binding = i;
+      b.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+      b.descriptorCount = 1;
+      b.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
+      image_bindings.push_back(b);
+    }
+    VkDescriptorSetLayoutCreateInfo image_info{};
+    image_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+    image_info.bindingCount = desc.image_bindings;
+    image_info.pBindings = image_bindings.data();
+    VkDescriptorSetLayout image_layout = VK_NULL_HANDLE;
+    check(vkCreateDescriptorSetLayout(device_, &image_info, nullptr, &image_layout), "vkCreateDescriptorSetLayout");
+    image_set_layout_ = make_device_handle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>(device_, image_layout);
+    set_layouts.push_back(image_layout);
+    if (desc.max_image_sets > 0) {
+      const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                      desc.image_bindings * desc.max_image_sets};
+      VkDescriptorPoolCreateInfo pool_info{};
+      pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+      pool_info.maxSets = desc.max_image_sets;
+      pool_info.poolSizeCount = 1;
+      pool_info.pPoolSizes = &size;
+      VkDescriptorPool pool = VK_NULL_HANDLE;
+      check(vkCreateDescriptorPool(device_, &pool_info, nullptr, &pool), "vkCreateDescriptorPool");
+      image_pool_ = make_device_handle<VkDescriptorPool, vkDestroyDescriptorPool>(device_, pool);
+    }
+  }
+
   VkPushConstantRange push{};
   push.stageFlags = desc.push_constant_stages;
   push.size = desc.push_constant_size;
   VkPipelineLayoutCreateInfo layout_info{};
   layout_info.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-  layout_info.setLayoutCount = 1;
-  layout_info.pSetLayouts = &set_layout;
+  layout_info.setLayoutCount = static_cast<uint32_t>(set_layouts.size());
+  layout_info.pSetLayouts = set_layouts.data();
   layout_info.pushConstantRangeCount = desc.push_constant_size > 0 ? 1 : 0;
   layout_info.pPushConstantRanges = &push;
   VkPipelineLayout layout = VK_NULL_HANDLE;
@@ -113,6 +146,47 @@ void PipelineLayout::update_set(VkDescriptorSet set, const std::vector<BufferRan
 
 void PipelineLayout::bind_set(VkCommandBuffer cb, VkDescriptorSet set, VkPipelineBindPoint bind_point) const {
   vkCmdBindDescriptorSets(cb, bind_point, handle(), 0, 1, &set, 0, nullptr);
+}
+
+VkDescriptorSet PipelineLayout::allocate_image_set(const std::vector<SampledImage>& images) {
+  if (!image_pool_) throw Error("PipelineLayout::allocate_image_set: layout has no image set");
+  if (image_sets_allocated_ >= desc_.max_image_sets) {
+    throw Error("PipelineLayout::allocate_image_set: all " + std::to_string(desc_.max_image_sets) +
+                " image sets in use (raise PipelineLayoutDesc::max_image_sets)");
+  }
+  if (images.size() != desc_.image_bindings) {
+    throw Error("PipelineLayout: got " + std::to_string(images.size()) + " images for " +
+                std::to_string(desc_.image_bindings) + " image bindings");
+  }
+  VkDescriptorSetLayout set_layout = image_set_layout_.get();
+  VkDescriptorSetAllocateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+  info.descriptorPool = image_pool_.get();
+  info.descriptorSetCount = 1;
+  info.pSetLayouts = &set_layout;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  check(vkAllocateDescriptorSets(device_, &info, &set), "vkAllocateDescriptorSets");
+  ++image_sets_allocated_;
+  std::vector<VkDescriptorImageInfo> infos;
+  infos.reserve(images.size());
+  for (const SampledImage& i : images) infos.push_back({i.sampler, i.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+  std::vector<VkWriteDescriptorSet> writes;
+  for (uint32_t i = 0; i < infos.size(); ++i) {
+    VkWriteDescriptorSet w{};
+    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    w.dstSet = set;
+    w.dstBinding = i;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w.pImageInfo = &infos[i];
+    writes.push_back(w);
+  }
+  vkUpdateDescriptorSets(device_, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
+  return set;
+}
+
+void PipelineLayout::bind_image_set(VkCommandBuffer cb, VkDescriptorSet set) const {
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, handle(), 1, 1, &set, 0, nullptr);
 }
 
 void PipelineLayout::push_constants(VkCommandBuffer cb, const void* data, uint32_t bytes, uint32_t offset) const {

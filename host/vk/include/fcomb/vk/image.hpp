@@ -18,10 +18,12 @@ struct ImageDesc {
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   // COLOR, DEPTH or DEPTH|STENCIL; the view covers every aspect given here.
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+  uint32_t mip_levels = 1;  // the view covers them all (sampled textures with a mip chain)
 };
 
-// Optimal tiling, one mip level, one layer, exclusive to the device's queue, created in VK_IMAGE_LAYOUT_UNDEFINED.
-// Memory: DEVICE_LOCAL preferred, any type the image accepts otherwise (lavapipe has only one).
+// Optimal tiling, desc.mip_levels mip levels, one layer, exclusive to the device's queue, created in
+// VK_IMAGE_LAYOUT_UNDEFINED. Memory: DEVICE_LOCAL preferred, any type the image accepts otherwise (lavapipe has only
+// one).
 class Image {
  public:
   // Checks width/height against maxImageDimension2D and the sample count against the format first, so a too large
@@ -62,6 +64,11 @@ void color_image(VkCommandBuffer cb, VkImage image, VkImageLayout old_layout, Vk
                  VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
                  VkAccessFlags dst_access);
 }  // namespace barrier
+
+// Buffer -> every mip level of a single-sample colour image in TRANSFER_DST_OPTIMAL; level i's texels tightly packed
+// at offsets[i]. The buffer needs TRANSFER_SRC usage and the bytes (Error otherwise).
+void copy_buffer_to_mips(VkCommandBuffer cb, const Buffer& buffer, const Image& image,
+                         std::span<const VkDeviceSize> offsets);
 
 // Records a tightly packed copy (row pitch = width * texel size, whatever the driver's image layout) of a
 // single-sample colour image in `layout` (TRANSFER_SRC_OPTIMAL or GENERAL) into `buffer` at offset 0, followed by

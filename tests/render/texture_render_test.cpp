@@ -1,0 +1,359 @@
+// glTF materials as the renderer uses them (docs/rendering.md, "Materials"): base colour textures (sRGB) and
+// samplers, per-pixel roughness, normal maps in both frames, emission, KHR_texture_transform, alpha masks,
+// back-face culling, image sources and limits, and a real textured asset (the shared Cube) when it is present.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "render/gpu_textures.hpp"
+#include "render/input_error.hpp"
+#include "render/texture_decode.hpp"
+#include "render/texture_mips.hpp"
+#include "render_fixture.hpp"
+
+namespace fcomb::render::test {
+namespace {
+
+constexpr uint32_t kSize = 64;
+// Quadrant centres of the quad (uv 0.25 / 0.75) in a kSize image: the quad spans about pixels 7..57.
+constexpr uint32_t kLo = 19;
+constexpr uint32_t kHi = 44;
+
+double srgb_to_linear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
+class TextureRenderTest : public RenderTest {
+ protected:
+  Scene load_quad(const QuadSceneDesc& d, const char* name = "quad.gltf") {
+    write_quad_scene(dir / name, quad_scene(d));
+    return load_scene(dir / name);
+  }
+  FloatImage draw(const Scene& s, const std::string& model = "blinn_phong") {
+    return render(s, model, kSize, VK_SAMPLE_COUNT_1_BIT).image;
+  }
+  static double channel(const FloatImage& img, uint32_t x, uint32_t y, int c) { return img.at(x, y)[c]; }
+  static double max_abs_diff(const FloatImage& a, const FloatImage& b) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, double{std::abs(a.rgba[i] - b.rgba[i])});
+    return worst;
+  }
+};
+
+QuadTexture checker() {
+  TestImage img = TestImage::solid(2, 2, {0, 0, 0, 255});
+  img.set(0, 0, {255, 0, 0, 255});      // top-left red
+  img.set(1, 0, {0, 255, 0, 255});      // top-right green
+  img.set(0, 1, {0, 0, 255, 255});      // bottom-left blue
+  img.set(1, 1, {128, 128, 128, 255});  // bottom-right sRGB grey
+  return {img};
+}
+
+TEST_F(TextureRenderTest, CheckerBaseColourLandsWhereItsTexelsAre) {
+  QuadSceneDesc d;
+  d.roughness = 0.2;  // n ~ 1250: no highlight at the quadrant centres
+  d.base_color_texture = checker();
+  const Scene scene = load_quad(d);
+  const FloatImage img = draw(scene);
+  const double ambient = channel(img, kHi, kHi, 0) - srgb_to_linear(128.0 / 255.0);  // what the grey adds over 0.216
+  // Red, green, blue: the lit texel's channel near 1 (N.L = 1, E = pi), the others near the ambient floor.
+  EXPECT_GT(channel(img, kLo, kLo, 0), 0.9);
+  EXPECT_LT(channel(img, kLo, kLo, 1), 0.05);
+  EXPECT_GT(channel(img, kHi, kLo, 1), 0.9);
+  EXPECT_LT(channel(img, kHi, kLo, 0), 0.05);
+  EXPECT_GT(channel(img, kLo, kHi, 2), 0.9);
+  EXPECT_LT(channel(img, kLo, kHi, 1), 0.05);
+  // sRGB texel 128 decodes to linear 0.216 (an UNORM view would give 0.502).
+  EXPECT_NEAR(ambient, 0.0, 0.03);
+  EXPECT_EQ(img.non_finite_count(), 0u);
+}
+
+TEST_F(TextureRenderTest, TextureTransformOffsetShiftsTheChecker) {
+  QuadSceneDesc d;
+  d.roughness = 0.2;
+  d.base_color_texture = checker();
+  d.base_color_texture->transform_offset = std::array<double, 2>{0.5, 0.0};
+  const FloatImage img = draw(load_quad(d));
+  // uv (0.25, 0.25) samples (0.75, 0.25): the green texel, and the top-right quadrant wraps round to red.
+  EXPECT_GT(channel(img, kLo, kLo, 1), 0.9);
+  EXPECT_LT(channel(img, kLo, kLo, 0), 0.05);
+  EXPECT_GT(channel(img, kHi, kLo, 0), 0.9);
+}
+
+TEST_F(TextureRenderTest, ImageSourcesGiveTheSameRender) {
+  QuadSceneDesc d;
+  d.base_color_texture = checker();
+  const FloatImage uri = draw(load_quad(d, "uri.gltf"));
+  d.source = ImageSource::buffer_view;
+  const FloatImage view = draw(load_quad(d, "view.gltf"));
+  d.source = ImageSource::external_file;
+  const FloatImage file = draw(load_quad(d, "file.gltf"));
+  EXPECT_EQ(max_abs_diff(uri, view), 0.0);
+  EXPECT_EQ(max_abs_diff(uri, file), 0.0);
+  EXPECT_GT(channel(uri, kLo, kLo, 0), 0.9);
+}
+
+// A roughness texture of one value must shade as the same roughnessFactor does without it, for exact Blinn-Phong
+// (pow with the per-pixel n) and for the minimax F_COMB (the shader's per-pixel block against the host's, within
+// the two fits' errors, ~0.006 each).
+TEST_F(TextureRenderTest, UniformRoughnessTextureMatchesTheFactor) {
+  QuadSceneDesc plain;
+  plain.base_color = {0.0, 0.0, 0.0, 1.0};  // specular only
+  plain.roughness = 115.0 / 255.0;
+  plain.subdivisions = 8;
+  QuadSceneDesc textured = plain;
+  textured.roughness = 1.0;
+  textured.metallic_roughness_texture = QuadTexture{TestImage::solid(4, 4, {0, 115, 0, 255})};
+  const Scene a = load_quad(plain, "plain.gltf");
+  const Scene b = load_quad(textured, "textured.gltf");
+  for (const char* model : {"blinn_phong", "f_comb_minimax", "f_comb_minimax_pp"}) {
+    SCOPED_TRACE(model);
+    const Rendered rb = render(b, model, kSize, VK_SAMPLE_COUNT_1_BIT);
+    ASSERT_EQ(rb.plan.per_pixel_n.size(), 1u);
+    EXPECT_TRUE(rb.plan.per_pixel_n[0]);
+    const FloatImage ia = draw(a, model);
+    EXPECT_GT(brightest(ia).value, 0.5);  // the highlight is there to compare
+    EXPECT_LT(max_abs_diff(ia, rb.image), std::string(model) == "blinn_phong" ? 1e-3 : 0.015);
+  }
+  // Without a per-pixel form the texture cannot drive n: the plan says so, and the factor's n is used.
+  const Rendered fc = render(b, "f_comb", kSize, VK_SAMPLE_COUNT_1_BIT);
+  EXPECT_FALSE(fc.plan.per_pixel_n[0]);
+  ASSERT_EQ(fc.plan.warnings.size(), 1u);
+  EXPECT_NE(fc.plan.warnings[0].find("no per-pixel form"), std::string::npos);
+}
+
+// Left half smooth, right half rough: the highlight (centred, light and camera on the axis) reaches further into
+// the rough half. Black base colour, so every value is specular.
+TEST_F(TextureRenderTest, RoughnessTextureChangesTheHighlightWidth) {
+  QuadSceneDesc d;
+  d.base_color = {0.0, 0.0, 0.0, 1.0};
+  d.roughness = 1.0;
+  d.subdivisions = 8;
+  TestImage mr = TestImage::solid(2, 1, {0, 50, 0, 255});  // left: r = 0.2, n ~ 1350
+  mr.set(1, 0, {0, 160, 0, 255});                          // right: r = 0.63, n ~ 11
+  d.metallic_roughness_texture = QuadTexture{mr};
+  const FloatImage img = draw(load_quad(d));
+  const uint32_t row = kSize / 2;
+  uint32_t left = 0, right = 0;
+  for (uint32_t x = 0; x < kSize / 2 - 1; ++x) left += channel(img, x, row, 0) > 0.3 ? 1 : 0;
+  for (uint32_t x = kSize / 2 + 1; x < kSize; ++x) right += channel(img, x, row, 0) > 0.3 ? 1 : 0;
+  EXPECT_GT(right, left + 10) << "left " << left << ", right " << right;
+  EXPECT_GT(left, 0u);  // the smooth half still has its narrow highlight
+}
+
+// A normal map tilted 30 degrees towards +Y, lit from 30 degrees above: N.L = 1 (cos 0) where the frame is right,
+// 0.5 (cos 60) where the bitangent points the wrong way, 0.866 without the map. Both frames (TANGENT, derivatives)
+// must agree.
+TEST_F(TextureRenderTest, NormalMapTiltsTheShadingInBothFrames) {
+  QuadSceneDesc d;
+  d.roughness = 0.2;
+  d.light_elevation_deg = 30.0;
+  const FloatImage flat = draw(load_quad(d, "flat.gltf"));
+  // Encoded (0, sin 30, cos 30): (128, 191, 238).
+  d.normal_texture = QuadTexture{TestImage::solid(4, 4, {128, 191, 238, 255})};
+  const FloatImage derivative = draw(load_quad(d, "derivative.gltf"));
+  d.tangents = true;
+  const FloatImage tangent = draw(load_quad(d, "tangent.gltf"));
+  const double ambient = channel(flat, kLo, kLo, 0) - std::cos(30.0 * 3.14159265358979 / 180.0);
+  EXPECT_NEAR(channel(tangent, kLo, kLo, 0) - ambient, 1.0, 0.02);
+  EXPECT_NEAR(channel(derivative, kLo, kLo, 0) - ambient, 1.0, 0.02);
+  EXPECT_NEAR(channel(derivative, kHi, kHi, 0), channel(tangent, kHi, kHi, 0), 0.01);
+  // A flat map (128, 128, 255) changes nothing beyond its 8-bit rounding.
+  d.normal_texture = QuadTexture{TestImage::solid(4, 4, {128, 128, 255, 255})};
+  const FloatImage flat_map = draw(load_quad(d, "flatmap.gltf"));
+  EXPECT_NEAR(channel(flat_map, kLo, kLo, 0), channel(flat, kLo, kLo, 0), 0.01);
+}
+
+TEST_F(TextureRenderTest, EmissiveTextureTimesFactorInSrgb) {
+  QuadSceneDesc d;
+  d.base_color = {0.0, 0.0, 0.0, 1.0};
+  d.roughness = 0.2;
+  d.emissive = {1.0, 0.5, 1.0};
+  d.emissive_texture = QuadTexture{TestImage::solid(2, 2, {255, 128, 0, 255})};
+  const FloatImage img = draw(load_quad(d));
+  EXPECT_NEAR(channel(img, kLo, kLo, 0), 1.0, 0.01);
+  EXPECT_NEAR(channel(img, kLo, kLo, 1), 0.5 * srgb_to_linear(128.0 / 255.0), 0.01);
+  EXPECT_NEAR(channel(img, kLo, kLo, 2), 0.0, 0.01);
+}
+
+// MASK: the transparent texel's half shows the background (coverage 0), the opaque half the surface; OPAQUE draws
+// both.
+TEST_F(TextureRenderTest, AlphaMaskCutsOutTransparentTexels) {
+  QuadSceneDesc d;
+  TestImage img = TestImage::solid(2, 1, {255, 255, 255, 0});
+  img.set(1, 0, {255, 255, 255, 255});
+  d.base_color_texture = QuadTexture{img};
+  d.alpha_mode = "MASK";
+  const FloatImage masked = draw(load_quad(d, "mask.gltf"));
+  EXPECT_EQ(channel(masked, kLo, kSize / 2, 3), 0.0);
+  EXPECT_NEAR(channel(masked, kLo, kSize / 2, 0), 0.02, 1e-6);  // the background
+  EXPECT_EQ(channel(masked, kHi, kSize / 2, 3), 1.0);
+  EXPECT_GT(channel(masked, kHi, kSize / 2, 0), 0.5);
+  d.alpha_mode = "OPAQUE";
+  const FloatImage opaque = draw(load_quad(d, "opaque.gltf"));
+  EXPECT_EQ(channel(opaque, kLo, kSize / 2, 3), 1.0);
+}
+
+TEST_F(TextureRenderTest, SingleSidedBackFacesAreCulled) {
+  QuadSceneDesc d;
+  d.camera_behind = true;
+  const FloatImage culled = draw(load_quad(d, "single.gltf"));
+  EXPECT_EQ(channel(culled, kSize / 2, kSize / 2, 3), 0.0);
+  d.double_sided = true;
+  const FloatImage drawn = draw(load_quad(d, "double.gltf"));
+  EXPECT_EQ(channel(drawn, kSize / 2, kSize / 2, 3), 1.0);
+}
+
+// Only the feature combinations the draws use become pipelines; untextured materials keep shade.frag.
+TEST_F(TextureRenderTest, VariantsAreOnlyWhatTheSceneUses) {
+  QuadSceneDesc d;
+  const Rendered plain = render(load_quad(d, "plain.gltf"), "f_comb", kSize, VK_SAMPLE_COUNT_1_BIT);
+  ASSERT_EQ(plain.plan.variants.size(), 1u);
+  EXPECT_EQ(plain.plan.variants[0].features, 0u);
+  EXPECT_EQ(plain.plan.variants[0].culling, Culling::back);
+  d.base_color_texture = checker();
+  d.alpha_mode = "MASK";
+  const Rendered tex = render(load_quad(d, "tex.gltf"), "f_comb", kSize, VK_SAMPLE_COUNT_1_BIT);
+  ASSERT_EQ(tex.plan.variants.size(), 1u);
+  EXPECT_EQ(tex.plan.variants[0].features, feature::kBaseColorTexture | feature::kAlphaMask);
+}
+
+// The shared glTF sample Cube (base colour + metallic-roughness textures), when this checkout has it beside it: the
+// render must carry the texture's colours, not a white cube.
+TEST_F(TextureRenderTest, SharedCubeRendersWithItsTextures) {
+  const std::filesystem::path cube = FCOMB_SHARED_CUBE;
+  if (!std::filesystem::exists(cube)) GTEST_SKIP() << cube << " is not present";
+  const Scene scene = load_scene(cube);
+  ASSERT_EQ(scene.images.size(), 2u);
+  const TextureImage& base = scene.images[scene.textures[scene.materials[0].base_color_texture->texture].image];
+  double tex_mean[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < base.rgba.size(); i += 4) {
+    for (int c = 0; c < 3; ++c) tex_mean[c] += srgb_to_linear(base.rgba[i + c] / 255.0);
+  }
+  const FloatImage img = render(scene, "blinn_phong", 128, VK_SAMPLE_COUNT_4_BIT).image;
+  double mean[3] = {0, 0, 0};
+  double lo = 1e9, hi = -1e9;
+  std::size_t covered = 0;
+  for (uint32_t y = 0; y < img.height; ++y) {
+    for (uint32_t x = 0; x < img.width; ++x) {
+      const float* v = img.at(x, y);
+      if (v[3] < 1.0f) continue;
+      ++covered;
+      for (int c = 0; c < 3; ++c) mean[c] += v[c];
+      lo = std::min(lo, double{v[1]});
+      hi = std::max(hi, double{v[1]});
+    }
+  }
+  ASSERT_GT(covered, 1000u);
+  // Not uniform, and the chromaticity of the lit cube follows the texture's (lighting is white, so it scales all
+  // channels alike): compare the channel ratios r/g and b/g.
+  EXPECT_GT(hi - lo, 0.1);
+  const double tr = tex_mean[0] / tex_mean[1], tb = tex_mean[2] / tex_mean[1];
+  const double r = mean[0] / mean[1], b = mean[2] / mean[1];
+  EXPECT_NEAR(r / tr, 1.0, 0.25) << "texture r/g " << tr << ", render " << r;
+  EXPECT_NEAR(b / tb, 1.0, 0.25) << "texture b/g " << tb << ", render " << b;
+}
+
+// ---- Without a device: images, limits, mips, samplers.
+
+class TextureLoadTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = std::filesystem::temp_directory_path() /
+          ("fcomb_texture_load_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::create_directories(dir);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+  // The InputError's message when loading a quad whose first image file holds `bytes` (nullopt: no file).
+  std::string load_error(const std::optional<std::vector<uint8_t>>& bytes) {
+    QuadSceneDesc d;
+    d.base_color_texture = checker();
+    d.source = ImageSource::external_file;
+    QuadScene s = quad_scene(d);
+    if (bytes) {
+      s.files[0].second = *bytes;
+    } else {
+      s.files.clear();
+    }
+    write_quad_scene(dir / "q.gltf", s);
+    try {
+      (void)load_scene(dir / "q.gltf");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::filesystem::path dir;
+};
+
+TEST_F(TextureLoadTest, MissingImageIsAnInputErrorNamingIt) {
+  const std::string e = load_error(std::nullopt);
+  EXPECT_NE(e.find("image 0 'tex0.png'"), std::string::npos) << e;
+  EXPECT_NE(e.find("could not be read"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos);
+}
+
+TEST_F(TextureLoadTest, CorruptImageIsAnInputErrorNamingIt) {
+  std::vector<uint8_t> png = encode_png(checker().image);
+  png.resize(png.size() - 20);  // cut into the image data
+  for (std::size_t i = 40; i < png.size(); ++i) png[i] ^= 0x5a;
+  const std::string e = load_error(png);
+  EXPECT_NE(e.find("image 0 'tex0.png'"), std::string::npos) << e;
+  const std::string not_image = load_error(std::vector<uint8_t>{'G', 'I', 'F', '8', '9', 'a', 0, 0});
+  EXPECT_NE(not_image.find("not a PNG or JPEG"), std::string::npos) << not_image;
+}
+
+TEST_F(TextureLoadTest, OversizedImageIsRefusedFromItsHeader) {
+  const std::string e = load_error(png_header_only(kMaxTextureSide + 1, 4));
+  EXPECT_NE(e.find("image 0 'tex0.png'"), std::string::npos) << e;
+  EXPECT_NE(e.find("exceeds the limit"), std::string::npos) << e;
+  // Within the side limit but over the scene's pixel budget.
+  uint64_t budget = 100;
+  const std::vector<uint8_t> png = encode_png(TestImage::solid(16, 16, {1, 2, 3, 255}));
+  EXPECT_THROW((void)decode_image_bytes(png.data(), png.size(), "x", budget), InputError);
+  budget = 256;
+  const TextureImage ok = decode_image_bytes(png.data(), png.size(), "x", budget);
+  EXPECT_EQ(budget, 0u);
+  EXPECT_EQ(ok.rgba[0], 1);
+  EXPECT_EQ(ok.rgba[2], 3);
+}
+
+TEST(TextureMips, ChainAveragesInLinearLightForSrgb) {
+  TextureImage img{"checker", 4, 2, {}};
+  for (int i = 0; i < 8; ++i) {
+    const uint8_t v = (i % 2) ? 255 : 0;
+    img.rgba.insert(img.rgba.end(), {v, v, v, 255});
+  }
+  const MipChain linear = make_mip_chain(img, false);
+  ASSERT_EQ(linear.levels, 3u);  // 4x2, 2x1, 1x1
+  EXPECT_EQ(linear.offsets[1], 32u);
+  EXPECT_EQ(linear.bytes[linear.offsets[1]], 128);  // (0 + 255) / 2, rounded
+  const MipChain srgb = make_mip_chain(img, true);
+  // Half of linear 1 encodes to sRGB 188 (0.735); alpha stays linear.
+  EXPECT_EQ(srgb.bytes[srgb.offsets[1]], 188);
+  EXPECT_EQ(srgb.bytes[srgb.offsets[1] + 3], 255);
+  EXPECT_EQ(srgb.bytes.size(), 4u * (8 + 2 + 1));
+}
+
+TEST(TextureSamplers, GltfSamplerStateMapsToVulkan) {
+  Sampler s;
+  s.mag_filter = 9728;
+  s.min_filter = 9984;
+  s.wrap_s = 33071;
+  s.wrap_t = 33648;
+  const vk::SamplerDesc d = sampler_desc(s);
+  EXPECT_EQ(d.mag_filter, VK_FILTER_NEAREST);
+  EXPECT_EQ(d.min_filter, VK_FILTER_NEAREST);
+  EXPECT_EQ(d.mipmap_mode, VK_SAMPLER_MIPMAP_MODE_NEAREST);
+  EXPECT_EQ(d.address_u, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
+  EXPECT_EQ(d.address_v, VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT);
+  s.min_filter = 9729;  // LINEAR without mipmaps: level 0 only
+  EXPECT_LT(sampler_desc(s).max_lod, 0.5f);
+  s.min_filter = 0;  // undefined: trilinear
+  EXPECT_EQ(sampler_desc(s).mipmap_mode, VK_SAMPLER_MIPMAP_MODE_LINEAR);
+  EXPECT_EQ(sampler_desc(s).max_lod, VK_LOD_CLAMP_NONE);
+}
+
+}  // namespace
+}  // namespace fcomb::render::test
