@@ -3,7 +3,7 @@
 # render the paper's Fig. 8 set (Teapot and Robot with F_B, F_KV, F_KUB, F_COMB) with heatmaps and metrics, then
 # fcomb's own and the surveyed physically based models beside F_COMB and exact Blinn-Phong on the Teapot.
 # Output: out/analyze/ (tables, CSV, JSON, figures/), out/fig8/ and out/beyond/ (images, contact sheets, heatmaps,
-# metrics).
+# metrics), out/sweep/ (the generated roughness-sweep plane: per-pixel n from a texture).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 echo "main job: building" >&2
@@ -20,4 +20,9 @@ done
 echo "main job: [5/5] beyond the paper: minimax F_COMB, spherical Gaussian, Cook-Torrance, Löw ABC on the Teapot" >&2
 build/fcomb compare assets/teapot.gltf --out out/beyond \
   --models blinn_phong,f_comb,f_comb_minimax,spherical_gaussian,cook_torrance,low_abc
-echo "main job: done: out/analyze/ (figures in out/analyze/figures/), out/fig8/, out/beyond/" >&2
+echo "main job: [6/6] roughness sweep: n per pixel from a texture, 5 .. 10000, exact and per-pixel F_COMB" >&2
+mkdir -p out/sweep
+.venv/bin/python tools/make_roughness_sweep.py --out out/sweep/roughness_sweep.gltf
+build/fcomb compare out/sweep/roughness_sweep.gltf --out out/sweep \
+  --models blinn_phong,f_comb_fit,f_comb_minimax_pp,f_comb_minimax
+echo "main job: done: out/analyze/ (figures in out/analyze/figures/), out/fig8/, out/beyond/, out/sweep/" >&2

@@ -53,12 +53,13 @@ AccessorFloats read_accessor_floats(const tinygltf::Model& model, int index, con
   }
   const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(a.bufferView)];
   if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
-    throw InputError(fmt::format("{}: bufferView {} names buffer {}, which does not exist", name, a.bufferView,
-                                 view.buffer));
+    throw InputError(
+        fmt::format("{}: bufferView {} names buffer {}, which does not exist", name, a.bufferView, view.buffer));
   }
   const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
   if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) {
-    throw InputError(fmt::format("{}: bufferView {} runs past its buffer of {} bytes", name, a.bufferView, data.size()));
+    throw InputError(
+        fmt::format("{}: bufferView {} runs past its buffer of {} bytes", name, a.bufferView, data.size()));
   }
   if (a.count == 0) throw InputError(name + " has count 0");
   const std::size_t element = component_bytes * components;

@@ -1,7 +1,7 @@
 // Reading a glTF vertex attribute accessor as floats, for the optional attributes (TEXCOORD_n, COLOR_0, TANGENT):
 // FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT mapped to [0, 1] as c / 255 and c / 65535 (glTF 2.0
-// specification, 3.7.2.1 the attribute table, and 3.11 the normalized-integer rule). Every offset, stride and count is checked against the buffers before a
-// byte is read; throws InputError naming the accessor.
+// specification, 3.7.2.1 the attribute table, and 3.11 the normalized-integer rule). Every offset, stride and count is
+// checked against the buffers before a byte is read; throws InputError naming the accessor.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +15,7 @@ class Model;
 namespace fcomb::render {
 
 struct AccessorFloats {
-  uint32_t components = 0;   // per element: 1..4
+  uint32_t components = 0;    // per element: 1..4
   std::vector<float> values;  // count * components
   std::size_t count() const { return components == 0 ? 0 : values.size() / components; }
 };

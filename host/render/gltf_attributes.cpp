@@ -24,7 +24,8 @@ AccessorFloats read_matching(const tinygltf::Model& model, int accessor, const M
     throw InputError(fmt::format("{}: {} elements, POSITION {}", what, f.count(), out.positions.size()));
   }
   for (std::size_t i = 0; i < f.values.size(); ++i) {
-    if (!std::isfinite(f.values[i])) throw InputError(fmt::format("{}: value {} is not finite", what, i / f.components));
+    if (!std::isfinite(f.values[i]))
+      throw InputError(fmt::format("{}: value {} is not finite", what, i / f.components));
   }
   return f;
 }
@@ -57,9 +58,10 @@ void read_optional_attributes(const tinygltf::Model& model, const tinygltf::Prim
       const glm::vec4 t(f.values[4 * i], f.values[4 * i + 1], f.values[4 * i + 2], f.values[4 * i + 3]);
       const float len = glm::length(glm::vec3(t));
       if (!(len > 1e-6f) || std::abs(std::abs(t.w) - 1.0f) > 1e-3f) {
-        warnings.push_back(fmt::format("{} TANGENT {} has a zero direction or a w other than +-1: TANGENT dropped, "
-                                       "the normal map's frame comes from derivatives",
-                                       out.name, i));
+        warnings.push_back(
+            fmt::format("{} TANGENT {} has a zero direction or a w other than +-1: TANGENT dropped, "
+                        "the normal map's frame comes from derivatives",
+                        out.name, i));
         out.tangents.clear();
         break;
       }

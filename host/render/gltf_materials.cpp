@@ -53,10 +53,10 @@ void apply_transform(const tinygltf::ExtensionMap& extensions, const std::string
   }
   const double c = std::cos(rotation);
   const double s = std::sin(rotation);
-  ref.transform.row0 = glm::vec3(static_cast<float>(c * scale.x), static_cast<float>(s * scale.y),
-                                 static_cast<float>(offset.x));
-  ref.transform.row1 = glm::vec3(static_cast<float>(-s * scale.x), static_cast<float>(c * scale.y),
-                                 static_cast<float>(offset.y));
+  ref.transform.row0 =
+      glm::vec3(static_cast<float>(c * scale.x), static_cast<float>(s * scale.y), static_cast<float>(offset.x));
+  ref.transform.row1 =
+      glm::vec3(static_cast<float>(-s * scale.x), static_cast<float>(c * scale.y), static_cast<float>(offset.y));
 }
 
 }  // namespace
@@ -87,8 +87,9 @@ uint32_t MaterialTextureReader::texture(int index, const std::string& what) {
   const tinygltf::Texture& t = model_.textures[static_cast<std::size_t>(index)];
   const std::string tex = fmt::format("{}: texture {}", what, index);
   if (t.source < 0) {
-    throw InputError(tex + " has no PNG/JPEG source image (extension-only sources such as KTX2 or WebP are not "
-                           "supported)");
+    throw InputError(tex +
+                     " has no PNG/JPEG source image (extension-only sources such as KTX2 or WebP are not "
+                     "supported)");
   }
   if (static_cast<std::size_t>(t.source) >= model_.images.size()) {
     throw InputError(fmt::format("{}: image {} does not exist ({} images)", tex, t.source, model_.images.size()));
@@ -104,9 +105,10 @@ uint32_t MaterialTextureReader::texture(int index, const std::string& what) {
     // tinygltf could not read (missing, unreadable, or refused by the folder jail).
     if (g.image.empty() || g.component != 4 || g.bits != 8 ||
         g.image.size() != static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height) * 4) {
-      throw InputError(fmt::format("{}: {} could not be read (missing file, unreadable, or outside the scene's "
-                                   "folder)",
-                                   tex, name));
+      throw InputError(
+          fmt::format("{}: {} could not be read (missing file, unreadable, or outside the scene's "
+                      "folder)",
+                      tex, name));
     }
     TextureImage img;
     img.name = name;
@@ -144,15 +146,14 @@ void MaterialTextureReader::read(const tinygltf::Material& m, const std::string&
   out.alpha = static_cast<float>(std::clamp(pbr.baseColorFactor.size() == 4 ? pbr.baseColorFactor[3] : 1.0, 0.0, 1.0));
   out.base_color_texture = ref(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
                                pbr.baseColorTexture.extensions, "baseColorTexture", 1.0);
-  out.metallic_roughness_texture =
-      ref(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-          pbr.metallicRoughnessTexture.extensions, "metallicRoughnessTexture", 1.0);
-  out.normal_texture = ref(m.normalTexture.index, m.normalTexture.texCoord, m.normalTexture.extensions,
-                           "normalTexture", m.normalTexture.scale);
+  out.metallic_roughness_texture = ref(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                                       pbr.metallicRoughnessTexture.extensions, "metallicRoughnessTexture", 1.0);
+  out.normal_texture = ref(m.normalTexture.index, m.normalTexture.texCoord, m.normalTexture.extensions, "normalTexture",
+                           m.normalTexture.scale);
   out.occlusion_texture = ref(m.occlusionTexture.index, m.occlusionTexture.texCoord, m.occlusionTexture.extensions,
                               "occlusionTexture", std::clamp(m.occlusionTexture.strength, 0.0, 1.0));
-  out.emissive_texture = ref(m.emissiveTexture.index, m.emissiveTexture.texCoord, m.emissiveTexture.extensions,
-                             "emissiveTexture", 1.0);
+  out.emissive_texture =
+      ref(m.emissiveTexture.index, m.emissiveTexture.texCoord, m.emissiveTexture.extensions, "emissiveTexture", 1.0);
   if (!m.emissiveFactor.empty()) {
     if (m.emissiveFactor.size() != 3) throw InputError(what + ": emissiveFactor must be 3 numbers");
     for (int k = 0; k < 3; ++k) {

@@ -116,16 +116,15 @@ const vk::Image& GpuTextures::image(uint32_t scene_image, bool srgb) {
 std::array<vk::SampledImage, kTextureSlots> GpuTextures::resolve(const Material& m) {
   std::array<vk::SampledImage, kTextureSlots> out;
   const std::optional<TextureRef>* refs[kTextureSlots] = {&m.base_color_texture, &m.metallic_roughness_texture,
-                                                          &m.normal_texture, &m.emissive_texture,
-                                                          &m.occlusion_texture};
+                                                          &m.normal_texture, &m.emissive_texture, &m.occlusion_texture};
   for (uint32_t s = 0; s < kTextureSlots; ++s) {
     if (!*refs[s]) {
       out[s] = {white_->view(), white_sampler_->handle()};
       continue;
     }
     const Texture& t = scene_.textures[(*refs[s])->texture];
-    const bool srgb = s == static_cast<uint32_t>(TextureSlot::base_color) ||
-                      s == static_cast<uint32_t>(TextureSlot::emissive);
+    const bool srgb =
+        s == static_cast<uint32_t>(TextureSlot::base_color) || s == static_cast<uint32_t>(TextureSlot::emissive);
     const vk::Image& img = image(t.image, srgb);
     out[s] = {img.view(), samplers_[t.sampler]->handle()};
   }

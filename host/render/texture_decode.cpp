@@ -81,8 +81,8 @@ TextureImage decode_image_bytes(const unsigned char* bytes, std::size_t size, co
     throw InputError(fmt::format("{}: cannot decode: {}", name, flat(in->geterror())));
   }
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.nchannels > 4) {
-    throw InputError(fmt::format("{}: unsupported layout ({}x{}, {} channels)", name, spec.width, spec.height,
-                                 spec.nchannels));
+    throw InputError(
+        fmt::format("{}: unsupported layout ({}x{}, {} channels)", name, spec.width, spec.height, spec.nchannels));
   }
   const auto w = static_cast<uint32_t>(spec.width);
   const auto h = static_cast<uint32_t>(spec.height);
@@ -91,8 +91,8 @@ TextureImage decode_image_bytes(const unsigned char* bytes, std::size_t size, co
   }
   const uint64_t pixels = uint64_t{w} * h;
   if (pixels > budget) {
-    throw InputError(fmt::format("{}: {}x{} exceeds the scene's remaining texture budget ({} of {} pixels left)",
-                                 name, w, h, budget, kMaxTexturePixels));
+    throw InputError(fmt::format("{}: {}x{} exceeds the scene's remaining texture budget ({} of {} pixels left)", name,
+                                 w, h, budget, kMaxTexturePixels));
   }
   budget -= pixels;
   const auto channels = static_cast<uint32_t>(spec.nchannels);

@@ -15,7 +15,7 @@ struct Image;
 
 namespace fcomb::render {
 
-inline constexpr uint32_t kMaxTextureSide = 16384;           // per side, as the render target limit
+inline constexpr uint32_t kMaxTextureSide = 16384;                // per side, as the render target limit
 inline constexpr uint64_t kMaxTexturePixels = uint64_t{1} << 27;  // all images of a scene together (512 MiB RGBA8)
 
 // Throws InputError "<name>: <why>" for bytes that are not a PNG or JPEG, a header over the limits, a decode failure,

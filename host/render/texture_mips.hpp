@@ -12,8 +12,8 @@ namespace fcomb::render {
 
 struct MipChain {
   uint32_t levels = 0;
-  std::vector<uint8_t> bytes;          // every level, tightly packed, level 0 first
-  std::vector<uint64_t> offsets;       // byte offset of each level in `bytes`
+  std::vector<uint8_t> bytes;     // every level, tightly packed, level 0 first
+  std::vector<uint64_t> offsets;  // byte offset of each level in `bytes`
 };
 
 // floor(log2(max(width, height))) + 1 levels, down to 1x1.

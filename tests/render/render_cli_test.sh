@@ -96,6 +96,21 @@ for bad in missing corrupt huge; do
 done
 [ ! -e "$tmp/x.png" ] || fail "a rejected textured render wrote an image"
 
+# The main job's roughness sweep (tools/make_roughness_sweep.py): generated, rendered with a per-pixel n.
+root=$(cd "$(dirname "$0")/../.." && pwd)
+if [ -x "$root/.venv/bin/python" ] && "$root/.venv/bin/python" "$root/tools/make_roughness_sweep.py" \
+  --out "$tmp/roughness_sweep.gltf" >/dev/null; then
+  expect 0 "roughness sweep" -- render "$tmp/roughness_sweep.gltf" --out "$tmp/sweep.png" "${small[@]}" \
+    --model f_comb_minimax_pp --json "$tmp/sweep.json"
+  python3 -c "
+import json
+j = json.load(open('$tmp/sweep.json'))
+assert j['shading']['materials'][0]['n_per_pixel'] and j['validation_messages'] == 0, j['shading']
+" || fail "roughness sweep: n is not per pixel"
+else
+  fail "tools/make_roughness_sweep.py did not run"
+fi
+
 # compare: every file, <scene>_metrics.json parses, the reference's own metrics are 0.
 expect 0 "compare" -- compare "$s/spheres.gltf" --out "$tmp/cmp" --width 160 --height 64 --validation
 for m in blinn_phong f_kv f_kub f_comb; do

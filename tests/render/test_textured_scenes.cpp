@@ -148,9 +148,18 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
        {"type", "VEC3"},
        {"min", {-1.0, -1.0, 0.0}},
        {"max", {1.0, 1.0, 0.0}}},
-      {{"bufferView", add_view(nrm.data(), nrm.size() * 4, 34962)}, {"componentType", 5126}, {"count", vc}, {"type", "VEC3"}},
-      {{"bufferView", add_view(uv.data(), uv.size() * 4, 34962)}, {"componentType", 5126}, {"count", vc}, {"type", "VEC2"}},
-      {{"bufferView", add_view(idx.data(), idx.size() * 4, 34963)}, {"componentType", 5125}, {"count", idx.size()}, {"type", "SCALAR"}},
+      {{"bufferView", add_view(nrm.data(), nrm.size() * 4, 34962)},
+       {"componentType", 5126},
+       {"count", vc},
+       {"type", "VEC3"}},
+      {{"bufferView", add_view(uv.data(), uv.size() * 4, 34962)},
+       {"componentType", 5126},
+       {"count", vc},
+       {"type", "VEC2"}},
+      {{"bufferView", add_view(idx.data(), idx.size() * 4, 34963)},
+       {"componentType", 5125},
+       {"count", idx.size()},
+       {"type", "SCALAR"}},
   });
   json attributes = {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}};
   if (d.tangents) {
@@ -176,7 +185,8 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
       image["mimeType"] = "image/png";
     }
     images.push_back(image);
-    samplers.push_back({{"magFilter", t.mag_filter}, {"minFilter", t.min_filter}, {"wrapS", t.wrap}, {"wrapT", t.wrap}});
+    samplers.push_back(
+        {{"magFilter", t.mag_filter}, {"minFilter", t.min_filter}, {"wrapS", t.wrap}, {"wrapT", t.wrap}});
     textures.push_back({{"source", images.size() - 1}, {"sampler", samplers.size() - 1}});
     json info = {{"index", textures.size() - 1}};
     if (t.transform_offset || t.transform_scale) {
@@ -212,8 +222,9 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
   j["buffers"] = json::array({{{"byteLength", 0}}});
   j["accessors"] = accessors;
   j["materials"] = json::array({material});
-  j["meshes"] = json::array({{{"name", "quad"},
-                              {"primitives", json::array({{{"attributes", attributes}, {"indices", 3}, {"material", 0}}})}}});
+  j["meshes"] =
+      json::array({{{"name", "quad"},
+                    {"primitives", json::array({{{"attributes", attributes}, {"indices", 3}, {"material", 0}}})}}});
   if (!images.empty()) {
     j["images"] = images;
     j["samplers"] = samplers;
@@ -222,7 +233,8 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
   j["extensions"] = {{"KHR_lights_punctual",
                       {{"lights", json::array({{{"type", "directional"}, {"intensity", 3.14159265358979323846}}})}}}};
   const double z = d.camera_behind ? -3.0 : 3.0;
-  j["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}, {"zfar", 100.0}}}}});
+  j["cameras"] =
+      json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}, {"zfar", 100.0}}}}});
   json camera = {{"camera", 0}, {"translation", {0.0, 0.0, z}}};
   if (d.camera_behind) camera["rotation"] = {0.0, 1.0, 0.0, 0.0};  // half turn about Y: looks along +Z
   // The light node: identity rotation, so the light travels along -Z (onto the front face).
