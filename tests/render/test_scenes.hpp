@@ -87,8 +87,9 @@ struct QuadSceneDesc {
   std::string alpha_mode = "OPAQUE";
   double alpha_cutoff = 0.5;
   bool double_sided = false;
-  bool tangents = false;             // TANGENT (1, 0, 0, 1)
-  bool camera_behind = false;        // camera on -Z, looking at the quad's back
+  bool tangents = false;                                 // TANGENT (1, 0, 0, 1)
+  std::optional<std::array<uint8_t, 4>> vertex_color{};  // COLOR_0 as normalized UNSIGNED_BYTE VEC4, every vertex
+  bool camera_behind = false;                            // camera on -Z, looking at the quad's back
   double light_elevation_deg = 0.0;  // > 0: the light comes from above (+Y), tilted this far from the quad's normal
   ImageSource source = ImageSource::data_uri;
   std::string image_prefix = "tex";  // external_file: images are <prefix><n>.png

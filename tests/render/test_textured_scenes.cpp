@@ -169,6 +169,16 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
                          {"type", "VEC4"}});
     attributes["TANGENT"] = 4;
   }
+  if (d.vertex_color) {
+    std::vector<uint8_t> colors;
+    for (std::size_t i = 0; i < vc; ++i) colors.insert(colors.end(), d.vertex_color->begin(), d.vertex_color->end());
+    attributes["COLOR_0"] = accessors.size();
+    accessors.push_back({{"bufferView", add_view(colors.data(), colors.size(), 34962)},
+                         {"componentType", 5121},
+                         {"normalized", true},
+                         {"count", vc},
+                         {"type", "VEC4"}});
+  }
   json images = json::array(), textures = json::array(), samplers = json::array();
   bool transform_used = false;
   auto texture = [&](const QuadTexture& t) {

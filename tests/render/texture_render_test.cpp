@@ -174,6 +174,23 @@ TEST_F(TextureRenderTest, EmissiveTextureTimesFactorInSrgb) {
   EXPECT_NEAR(channel(img, kLo, kLo, 2), 0.0, 0.01);
 }
 
+// COLOR_0 (normalized bytes, linear: no sRGB decode) multiplies the base colour; an untextured material with vertex
+// colours goes through the textured shader with the white texture set.
+TEST_F(TextureRenderTest, VertexColourMultipliesTheBaseColour) {
+  QuadSceneDesc d;
+  d.roughness = 0.2;
+  d.base_color = {1.0, 1.0, 0.5, 1.0};
+  d.vertex_color = std::array<uint8_t, 4>{255, 128, 255, 255};
+  const Scene scene = load_quad(d);
+  ASSERT_EQ(scene.primitives[0].colors.size(), scene.primitives[0].positions.size());
+  EXPECT_FLOAT_EQ(scene.primitives[0].colors[0].g, 128.0f / 255.0f);
+  const Rendered r = render(scene, "blinn_phong", kSize, VK_SAMPLE_COUNT_1_BIT);
+  EXPECT_EQ(r.plan.variants[0].features, feature::kVertexColor);
+  const double ambient = channel(r.image, kLo, kLo, 0) - 1.0;
+  EXPECT_NEAR(channel(r.image, kLo, kLo, 1) - ambient * 128.0 / 255.0, 128.0 / 255.0, 0.01);
+  EXPECT_NEAR(channel(r.image, kLo, kLo, 2) - ambient * 0.5, 0.5, 0.01);
+}
+
 // MASK: the transparent texel's half shows the background (coverage 0), the opaque half the surface; OPAQUE draws
 // both.
 TEST_F(TextureRenderTest, AlphaMaskCutsOutTransparentTexels) {
