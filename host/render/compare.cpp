@@ -18,12 +18,26 @@ std::string psnr_text(const std::optional<double>& p) { return p ? fmt::format("
 }  // namespace
 
 std::string n_label(const ShadingPlan& plan) {
+  // Materials whose roughness texture drives n show "per-pixel", not the factor's n their set holds.
   std::vector<double> ns;
-  for (const auto& s : plan.sets) ns.push_back(s.n);
+  bool per_pixel = false;
+  const bool per_material = plan.per_pixel_n.size() == plan.material_set.size() && !plan.material_set.empty();
+  if (per_material) {
+    for (std::size_t i = 0; i < plan.material_set.size(); ++i) {
+      if (plan.per_pixel_n[i]) {
+        per_pixel = true;
+      } else {
+        ns.push_back(plan.sets[plan.material_set[i]].n);
+      }
+    }
+  } else {
+    for (const auto& s : plan.sets) ns.push_back(s.n);
+  }
   std::sort(ns.begin(), ns.end());
   ns.erase(std::unique(ns.begin(), ns.end()), ns.end());
   std::string out = "n=";
   for (std::size_t i = 0; i < ns.size(); ++i) out += (i ? "," : "") + short_number(ns[i]);
+  if (per_pixel) out += ns.empty() ? "per-pixel" : ",per-pixel";
   return out;
 }
 
