@@ -1,7 +1,8 @@
 // Reading a glTF vertex attribute accessor as floats, for the optional attributes (TEXCOORD_n, COLOR_0, TANGENT):
 // FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT mapped to [0, 1] as c / 255 and c / 65535 (glTF 2.0
-// specification, 3.7.2.1 the attribute table, and 3.11 the normalized-integer rule). Every offset, stride and count is
-// checked against the buffers before a byte is read; throws InputError naming the accessor.
+// specification, the attribute table of section "Meshes" and the normalized-integer rule of "Animations"). Every
+// offset, stride and count is checked against the buffers before a byte is read; throws InputError naming the
+// accessor.
 #pragma once
 
 #include <cstdint>

@@ -62,7 +62,7 @@ void apply_transform(const tinygltf::ExtensionMap& extensions, const std::string
 }  // namespace
 
 uint32_t MaterialTextureReader::sampler(int index, const std::string& what) {
-  Sampler s;  // no sampler: repeat wrapping and auto filtering (specification 3.8.4 "Samplers")
+  Sampler s;  // no sampler: repeat wrapping and auto filtering (specification, section "Samplers")
   if (index >= 0) {
     if (static_cast<std::size_t>(index) >= model_.samplers.size()) {
       throw InputError(fmt::format("{}: sampler {} does not exist ({} samplers)", what, index, model_.samplers.size()));

@@ -1,4 +1,4 @@
-// A glTF material's textures, alpha mode, emission and sidedness (glTF 2.0 specification 3.9 "Materials", and
+// A glTF material's textures, alpha mode, emission and sidedness (glTF 2.0 specification, section "Materials", and
 // KHR_texture_transform), read into a render::Material, with the textures, decoded images and distinct samplers they
 // reference appended to the Scene once each.
 #pragma once

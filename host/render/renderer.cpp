@@ -85,11 +85,11 @@ const vk::GraphicsPipeline& Renderer::pipeline(const DrawVariant& v) {
     d.vertex_attributes.push_back({5, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)});
   }
   // glTF front faces are counter-clockwise; perspective_vulkan's y flip keeps them counter-clockwise in Vulkan's
-  // framebuffer convention. A mirroring transform flips the winding (glTF 2.0 specification 3.7.4: a negative
-  // determinant makes front faces clockwise), so its outside faces reach the rasterizer as "back" faces: that variant
-  // culls the "front" ones instead. The front-face convention itself stays, so gl_FrontFacing and `facing` in the
-  // shaders mean what they mean for every draw. Double-sided materials draw both sides; the shaders flip back-face
-  // normals.
+  // framebuffer convention. A mirroring transform flips the winding (glTF 2.0 specification, section "Meshes": a
+  // negative determinant makes front faces clockwise), so its outside faces reach the rasterizer as "back" faces:
+  // that variant culls the "front" ones instead. The front-face convention itself stays, so gl_FrontFacing and
+  // `facing` in the shaders mean what they mean for every draw. Double-sided materials draw both sides; the shaders
+  // flip back-face normals.
   d.cull_mode = v.culling == Culling::none   ? VK_CULL_MODE_NONE
                 : v.culling == Culling::back ? VK_CULL_MODE_BACK_BIT
                                              : VK_CULL_MODE_FRONT_BIT;

@@ -1,4 +1,4 @@
-// Decoding glTF images (PNG and JPEG, the two the glTF 2.0 core allows: specification 3.8.2 "Images") with
+// Decoding glTF images (PNG and JPEG, the two the glTF 2.0 core allows: specification, section "Images") with
 // OpenImageIO from the bytes tinygltf hands over (an external file read through the scene's folder jail, a data URI
 // or a bufferView), with size limits checked on the header before any pixel is decoded.
 #pragma once

@@ -321,6 +321,12 @@ TEST_F(TextureLoadTest, CorruptImageIsAnInputErrorNamingIt) {
   EXPECT_NE(not_image.find("not a PNG or JPEG"), std::string::npos) << not_image;
 }
 
+// The limits README.md and docs/rendering.md state.
+TEST(TextureLimits, AreTheDocumentedOnes) {
+  EXPECT_EQ(kMaxTextureSide, 16384u);
+  EXPECT_EQ(kMaxTexturePixels, uint64_t{1} << 27);
+}
+
 TEST_F(TextureLoadTest, OversizedImageIsRefusedFromItsHeader) {
   const std::string e = load_error(png_header_only(kMaxTextureSide + 1, 4));
   EXPECT_NE(e.find("image 0 'tex0.png'"), std::string::npos) << e;
