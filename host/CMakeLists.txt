@@ -83,6 +83,13 @@ add_library(fcomb_render STATIC
   render/mesh_validation.cpp
   render/gltf_accessor.cpp
   render/primitive_assembly.cpp
+  render/accessor_floats.cpp
+  render/gltf_attributes.cpp
+  render/gltf_materials.cpp
+  render/texture_decode.cpp
+  render/texture_mips.cpp
+  render/gpu_textures.cpp
+  render/material_features.cpp
   render/normal_generation.cpp
   render/shininess_mapping.cpp
   render/shading_model.cpp

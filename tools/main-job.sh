@@ -3,16 +3,21 @@
 # render the paper's Fig. 8 set (Teapot and Robot with F_B, F_KV, F_KUB, F_COMB) with heatmaps and metrics, then
 # fcomb's own and the surveyed physically based models beside F_COMB and exact Blinn-Phong on the Teapot.
 # Output: out/analyze/ (tables, CSV, JSON, figures/), out/fig8/ and out/beyond/ (images, contact sheets, heatmaps,
-# metrics).
+# metrics), out/sweep/ (the generated roughness-sweep plane: per-pixel n from a texture).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 echo "main job: building" >&2
 cmake --preset default >/dev/null
 cmake --build --preset default
-echo "main job: [1/3] the paper's error analysis" >&2
+echo "main job: [1/4] the paper's error analysis" >&2
 build/fcomb analyze --out out/analyze
-echo "main job: [2/3] Figs. 1-7" >&2
+echo "main job: [2/4] Figs. 1-7" >&2
 .venv/bin/python tools/plot_figures.py out/analyze
-echo "main job: [3/3] Fig. 8 (Teapot, Robot) and beyond the paper (Teapot), tools/render_metrics.sh" >&2
+echo "main job: [3/4] Fig. 8 (Teapot, Robot) and beyond the paper (Teapot), tools/render_metrics.sh" >&2
 tools/render_metrics.sh build/fcomb out
-echo "main job: done: out/analyze/ (figures in out/analyze/figures/), out/fig8/, out/beyond/" >&2
+echo "main job: [4/4] roughness sweep: n per pixel from a texture, 5 .. 10000, exact and per-pixel F_COMB" >&2
+mkdir -p out/sweep
+.venv/bin/python tools/make_roughness_sweep.py --out out/sweep/roughness_sweep.gltf
+build/fcomb compare out/sweep/roughness_sweep.gltf --out out/sweep \
+  --models blinn_phong,f_comb_fit,f_comb_minimax_pp,f_comb_minimax
+echo "main job: done: out/analyze/ (figures in out/analyze/figures/), out/fig8/, out/beyond/, out/sweep/" >&2

@@ -30,8 +30,8 @@ LENIENT = [
      "an accessor nobody uses is never read, so its range is never checked"),
     ("non-unit normals are regenerated", {"ACCESSOR_VECTOR3_NON_UNIT"},
      "NORMAL values of length outside [0.5, 2] are replaced by generated normals, with a warning"),
-    ("textures are not decoded", {"INVALID_URI", "MESH_PRIMITIVE_TOO_FEW_TEXCOORDS"},
-     "materials' textures and images are not read"),
+    ("a texture whose TEXCOORD set the primitive lacks is sampled at (0, 0)", {"MESH_PRIMITIVE_TOO_FEW_TEXCOORDS"},
+     "the material still renders, with a warning in the render JSON"),
 ]
 # fcomb's refusals of files the validator passes: (key phrase the README must contain, regex on the error, why).
 LIMITS = [
