@@ -81,8 +81,26 @@ class GeometryLoaderTest : public ::testing::Test {
     std::filesystem::remove_all(dir, ec);
   }
   Scene load(const GltfDoc& g) {
-    write_gltf(dir / "s.gltf", g);
+    write_gltf(dir / "s.gltf", with_position_bounds(g));
     return load_scene(dir / "s.gltf");
+  }
+  // The schema asks every POSITION accessor for min and max (glTF 2.0, 3.7.2.1); these tests are about the
+  // accessor's data, not its bounds, so a box that holds any value is filled in where a test left them out.
+  static GltfDoc with_position_bounds(GltfDoc g) {
+    for (auto& mesh : g.json["meshes"]) {
+      for (auto& p : mesh["primitives"]) {
+        if (!p.contains("attributes") || !p["attributes"].contains("POSITION")) continue;
+        const auto& index = p["attributes"]["POSITION"];
+        if (!index.is_number_integer() || index.get<long long>() < 0 ||
+            index.get<std::size_t>() >= g.json["accessors"].size()) {
+          continue;
+        }
+        json& a = g.json["accessors"][index.get<std::size_t>()];
+        if (!a.contains("min")) a["min"] = {-1e30, -1e30, -1e30};
+        if (!a.contains("max")) a["max"] = {1e30, 1e30, 1e30};
+      }
+    }
+    return g;
   }
   // The one-line error loading `g` gives ("" if it loaded).
   std::string error_of(const GltfDoc& g) {
