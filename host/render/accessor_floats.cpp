@@ -35,14 +35,10 @@ AccessorFloats read_accessor_floats(const tinygltf::Model& model, int index, con
   if (std::find(allowed_components.begin(), allowed_components.end(), components) == allowed_components.end()) {
     throw InputError(fmt::format("{} has type {}, which this attribute does not allow", name, a.type));
   }
-  std::size_t component_bytes = 0;
-  if (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-    component_bytes = 4;
-  } else if (allow_normalized && a.normalized && a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
-    component_bytes = 1;
-  } else if (allow_normalized && a.normalized && a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
-    component_bytes = 2;
-  } else {
+  const bool normalized_ok = allow_normalized && a.normalized &&
+                             (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                              a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalized_ok) {
     throw InputError(fmt::format("{} has componentType {}{}, which this attribute does not allow ({})", name,
                                  a.componentType, a.normalized ? " (normalized)" : "",
                                  allow_normalized ? "FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT" : "FLOAT"));
