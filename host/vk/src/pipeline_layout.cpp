@@ -103,20 +103,29 @@ PipelineLayout::PipelineLayout(const Device& device, const PipelineLayoutDesc& d
   }
 }
 
+namespace {
+
+// One set of `layout` from `pool`: the buffer sets and the image sets are allocated alike.
+VkDescriptorSet allocate_one_set(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
+  VkDescriptorSetAllocateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+  info.descriptorPool = pool;
+  info.descriptorSetCount = 1;
+  info.pSetLayouts = &layout;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  check(vkAllocateDescriptorSets(device, &info, &set), "vkAllocateDescriptorSets");
+  return set;
+}
+
+}  // namespace
+
 VkDescriptorSet PipelineLayout::allocate_set(const std::vector<BufferRange>& buffers) {
   if (!pool_) throw Error("PipelineLayout::allocate_set: layout has no buffer bindings");
   if (sets_allocated_ >= desc_.max_sets) {
     throw Error("PipelineLayout::allocate_set: all " + std::to_string(desc_.max_sets) +
                 " descriptor sets in use (raise PipelineLayoutDesc::max_sets)");
   }
-  VkDescriptorSetLayout set_layout = set_layout_.get();
-  VkDescriptorSetAllocateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-  info.descriptorPool = pool_.get();
-  info.descriptorSetCount = 1;
-  info.pSetLayouts = &set_layout;
-  VkDescriptorSet set = VK_NULL_HANDLE;
-  check(vkAllocateDescriptorSets(device_, &info, &set), "vkAllocateDescriptorSets");
+  VkDescriptorSet set = allocate_one_set(device_, pool_.get(), set_layout_.get());
   ++sets_allocated_;
   update_set(set, buffers);
   return set;
@@ -158,14 +167,7 @@ VkDescriptorSet PipelineLayout::allocate_image_set(const std::vector<SampledImag
     throw Error("PipelineLayout: got " + std::to_string(images.size()) + " images for " +
                 std::to_string(desc_.image_bindings) + " image bindings");
   }
-  VkDescriptorSetLayout set_layout = image_set_layout_.get();
-  VkDescriptorSetAllocateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-  info.descriptorPool = image_pool_.get();
-  info.descriptorSetCount = 1;
-  info.pSetLayouts = &set_layout;
-  VkDescriptorSet set = VK_NULL_HANDLE;
-  check(vkAllocateDescriptorSets(device_, &info, &set), "vkAllocateDescriptorSets");
+  VkDescriptorSet set = allocate_one_set(device_, image_pool_.get(), image_set_layout_.get());
   ++image_sets_allocated_;
   std::vector<VkDescriptorImageInfo> infos;
   infos.reserve(images.size());
