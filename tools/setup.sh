@@ -12,6 +12,7 @@ packages=(
   fonts-dejavu-core  # the label font (DejaVu Sans Mono) OpenImageIO's render_text draws with (host/render/text.hpp)
   libgtest-dev libgmock-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   python3 python3-venv
+  zstd  # tools/lavapipe_jit.py reads lavapipe's JIT code from Mesa's zstd-compressed disk cache
   clang-14 libclang-rt-14-dev  # the libFuzzer target (tools/fuzz.sh)
   clang-format-14  # tools/format.sh (the committed .clang-format, checked in CI)
   xvfb xauth x11-apps x11-utils xdotool  # fcomb view tests: Xvfb server, xwd, xwininfo, X input (tests/view)

@@ -2,7 +2,9 @@
 // ALU-bound throughput kernel: each invocation evaluates the model ITERATIONS times (a multiple of 4) on cosines
 // that drift by a runtime step (so nothing folds), accumulates, and writes one result.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 #include "bench_models.glsl"
+#include "keep_vector.glsl"
 
 layout(constant_id = 0) const int FCOMB_MODEL = FCOMB_MODEL_F_COMB;
 layout(local_size_x_id = 1) in;
@@ -24,12 +26,12 @@ void main() {
   // evaluations and the ALUs see independent work, as in a real shader with several lights or pixels in flight.
   vec4 c = cosines[i] - params.step * vec4(0.0, 0.25, 0.5, 0.75);
   vec4 acc = vec4(0.0);
-  for (int k = 0; k < ITERATIONS / 4; ++k) {
+  [[unroll]] for (int k = 0; k < ITERATIONS / 4; ++k) {
     acc.x += fcomb_bench_model(FCOMB_MODEL, c.x, lobe);
     acc.y += fcomb_bench_model(FCOMB_MODEL, c.y, lobe);
     acc.z += fcomb_bench_model(FCOMB_MODEL, c.z, lobe);
     acc.w += fcomb_bench_model(FCOMB_MODEL, c.w, lobe);
     c -= params.step;
   }
-  results[i] = (acc.x + acc.y) + (acc.z + acc.w);
+  results[i] = fcomb_bench_keep_vector((acc.x + acc.y) + (acc.z + acc.w));
 }

@@ -4,6 +4,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_explicit_arithmetic_types_float16 : require
 #include "fcomb/f16.glsl"
+#include "keep_vector.glsl"
 
 layout(constant_id = 0) const int FCOMB_MODEL = FCOMB_MODEL_F_COMB;
 layout(local_size_x_id = 1) in;
@@ -33,5 +34,5 @@ void main() {
     acc.w += evaluate(t.w, lobe);
     c -= params.step;
   }
-  results[i] = float((acc.x + acc.y) + (acc.z + acc.w));
+  results[i] = fcomb_bench_keep_vector(float((acc.x + acc.y) + (acc.z + acc.w)));
 }

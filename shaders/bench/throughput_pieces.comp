@@ -6,6 +6,7 @@
 // shader reading its per-material UBO/SSBO entry. Same bindings, push constants, loop and drift as throughput.comp.
 #extension GL_GOOGLE_include_directive : require
 #include "bench_models.glsl"
+#include "keep_vector.glsl"
 #include "fcomb/f_pieces.glsl"
 
 layout(constant_id = 0) const int FCOMB_MODEL = FCOMB_BENCH_F_PIECES;
@@ -41,5 +42,5 @@ void main() {
     acc.w += model(c.w, local);
     c -= params.step;
   }
-  results[i] = (acc.x + acc.y) + (acc.z + acc.w);
+  results[i] = fcomb_bench_keep_vector((acc.x + acc.y) + (acc.z + acc.w));
 }

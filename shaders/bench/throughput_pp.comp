@@ -6,6 +6,7 @@
 // pow takes n per pixel for free. Ratios are taken against pow with the same LIGHTS in the same run.
 #extension GL_GOOGLE_include_directive : require
 #include "bench_models.glsl"
+#include "keep_vector.glsl"
 
 layout(constant_id = 0) const int FCOMB_MODEL = FCOMB_MODEL_F_COMB_MINIMAX_PP;
 layout(local_size_x_id = 1) in;
@@ -60,5 +61,5 @@ void main() {
     c -= params.step;
     n += params.n_step * material.shape.x;
   }
-  results[i] = (acc.x + acc.y) + (acc.z + acc.w);
+  results[i] = fcomb_bench_keep_vector((acc.x + acc.y) + (acc.z + acc.w));
 }

@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+"""Read the x86 code that lavapipe's LLVM JIT made for a benchmark kernel, and summarise it.
+
+Mesa's release builds print no NIR or LLVM IR (NIR_DEBUG and GALLIVM_DEBUG exist only in debug builds), but
+llvmpipe keeps every compiled shader in its disk cache as the ELF object LLVM emitted (zstd-compressed after a
+small header). This tool runs `fcomb-core bench --quick` once with only the always-run kernels and once per
+requested kernel, each into its own fresh cache (MESA_SHADER_CACHE_DIR), takes the objects the second run added,
+disassembles them with objdump and counts what matters for cost on an 8-lane AVX2 target:
+
+  packed    8-lane float ops (v...ps)            scalar    one-lane float arithmetic (vaddss, vdivss, ...)
+  divisions vdivps (+ vdivss)                    blends    vblendvps (selects, and llvmpipe's execution masks)
+  spills    ymm moves to or from the stack       total     every instruction in the object
+
+Usage:
+  lavapipe_jit.py summary FCOMB_CORE --kernel NAME [--kernel NAME ...] [--asm-dir DIR] [--json FILE]
+  lavapipe_jit.py check FCOMB_CORE --kernel NAME [...] --max-scalar N
+      exit 1 when a kernel has more than N scalar float arithmetic instructions: the benchmark's arithmetic has
+      been moved into llvmpipe's per-lane store loop (shaders/bench/keep_vector.glsl says why), so its timing
+      would measure the store.
+Exit codes: 0 success, 1 a check failed, 2 bad usage or input (no zstd/objdump, the run failed), 77 skipped (the
+device is not llvmpipe, or its cache holds no ELF objects: another Mesa's cache format).
+"""
+import argparse
+import collections
+import hashlib
+import json
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+ZSTD_MAGIC = b"\x28\xb5\x2f\xfd"
+SCALAR_ARITH = re.compile(r"^v(add|sub|mul|div|sqrt|min|max|fmadd\w*|fmsub\w*|fnmadd\w*)ss$")
+SKIP = 77
+
+
+class Refused(Exception):
+    """A bad input or an environment the tool cannot work in (exit 2)."""
+
+
+class Skipped(Exception):
+    """Not lavapipe or not its cache format (exit 77)."""
+
+
+def run_bench(fcomb, kernels, cache_dir):
+    env = dict(os.environ, MESA_SHADER_CACHE_DIR=str(cache_dir))
+    env.pop("MESA_SHADER_CACHE_DISABLE", None)
+    env.pop("MESA_DISK_CACHE_SINGLE_FILE", None)
+    args = [fcomb, "bench", "--quick", "--no-scaling", "--no-fragment", "--distribution", "coherent"]
+    for k in kernels:
+        args += ["--kernel", k]
+    r = subprocess.run(args, env=env, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise Refused(f"{' '.join(args)} failed ({r.returncode}): {r.stderr.strip().splitlines()[-1:]}")
+    if "llvmpipe" not in r.stdout:
+        raise Skipped("the device is not llvmpipe; its JIT code is not in Mesa's disk cache")
+
+
+def code_key(obj):
+    """A key for an object's code: its instructions with addresses and 0x constants masked. The objects' bytes
+    differ between runs of the same shader (llvmpipe bakes run-time pointers into them), their code does not."""
+    text = "\n".join(re.sub(r"0x[0-9a-f]+", "#", line.split("\t", 1)[1]) for line in disassemble(obj))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def cached_objects(cache_dir):
+    """The ELF objects in a Mesa disk cache, keyed by code_key."""
+    objects = {}
+    for path in pathlib.Path(cache_dir).rglob("*"):
+        if not path.is_file():
+            continue
+        data = path.read_bytes()
+        at = data.find(ZSTD_MAGIC)
+        if at < 0:
+            continue
+        out = subprocess.run(["zstd", "-d", "-q", "-c"], input=data[at:], capture_output=True)
+        if out.returncode == 0 and out.stdout[:4] == b"\x7fELF":
+            objects[code_key(out.stdout)] = out.stdout
+    return objects
+
+
+def disassemble(obj):
+    with tempfile.NamedTemporaryFile(suffix=".o") as f:
+        f.write(obj)
+        f.flush()
+        r = subprocess.run(["objdump", "-d", "--no-show-raw-insn", "-M", "intel", f.name], capture_output=True,
+                           text=True)
+    if r.returncode != 0:
+        raise Refused(f"objdump failed: {r.stderr.strip()}")
+    return [line for line in r.stdout.splitlines() if re.match(r"^\s+[0-9a-f]+:\t", line)]
+
+
+def summarise(lines):
+    ops = collections.Counter(line.split("\t")[1].split()[0] for line in lines if len(line.split("\t")) > 1)
+    spills = sum(1 for line in lines if re.search(r"\tvmov(aps|dqa|ups)\s+(ymm\d+,YMMWORD PTR \[rsp|YMMWORD PTR "
+                                                     r"\[rsp[^\]]*\],ymm)", line))
+    return {
+        "total": sum(ops.values()),
+        "packed": sum(v for k, v in ops.items() if k.startswith("v") and k.endswith("ps")),
+        "scalar": sum(v for k, v in ops.items() if SCALAR_ARITH.match(k)),
+        "divisions": ops["vdivps"] + ops["vdivss"],
+        "blends": ops["vblendvps"],
+        "spills": spills,
+    }
+
+
+def kernel_objects(fcomb, kernel, baseline, work):
+    cache = work / kernel
+    run_bench(fcomb, [kernel], cache)
+    found = {h: o for h, o in cached_objects(cache).items() if h not in baseline}
+    if not found:
+        raise Skipped(f"no new JIT object for kernel {kernel}: this Mesa's cache format is not the one read here")
+    return found
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("mode", choices=["summary", "check"])
+    ap.add_argument("fcomb", help="the fcomb-core (or fcomb) binary")
+    ap.add_argument("--kernel", action="append", required=True, help="a bench kernel name (repeatable)")
+    ap.add_argument("--max-scalar", type=int, help="check: most scalar float arithmetic instructions allowed")
+    ap.add_argument("--asm-dir", help="write each kernel's disassembly here as <kernel>.s")
+    ap.add_argument("--json", help="write the summaries here")
+    try:
+        a = ap.parse_args()
+    except SystemExit as e:
+        return 2 if e.code else 0
+    try:
+        if a.mode == "check" and a.max_scalar is None:
+            raise Refused("check needs --max-scalar")
+        for tool in ("zstd", "objdump"):
+            if shutil.which(tool) is None:
+                raise Refused(f"{tool} not found (tools/setup.sh installs it)")
+        if not os.access(a.fcomb, os.X_OK):
+            raise Refused(f"{a.fcomb}: not an executable")
+        with tempfile.TemporaryDirectory(prefix="fcomb-jit-") as tmp:
+            work = pathlib.Path(tmp)
+            run_bench(a.fcomb, ["blinn_phong"], work / "baseline")
+            baseline = cached_objects(work / "baseline")
+            if not baseline:
+                raise Skipped("Mesa's disk cache holds no ELF objects (disabled, or another cache format)")
+            results = {}
+            for k in a.kernel:
+                objs = kernel_objects(a.fcomb, k, baseline, work)
+                lines = [line for obj in objs.values() for line in disassemble(obj)]
+                results[k] = summarise(lines)
+                if a.asm_dir:
+                    pathlib.Path(a.asm_dir).mkdir(parents=True, exist_ok=True)
+                    (pathlib.Path(a.asm_dir) / f"{k}.s").write_text("\n".join(lines) + "\n")
+    except Refused as e:
+        print(f"lavapipe_jit: error: {e}", file=sys.stderr)
+        return 2
+    except Skipped as e:
+        print(f"lavapipe_jit: skipped: {e}")
+        return SKIP
+    print("| kernel | total | packed | scalar | divisions | blends | spills |")
+    print("|---|---|---|---|---|---|---|")
+    for k, s in results.items():
+        print(f"| `{k}` | {s['total']} | {s['packed']} | {s['scalar']} | {s['divisions']} | {s['blends']} | "
+              f"{s['spills']} |")
+    if a.json:
+        pathlib.Path(a.json).write_text(json.dumps(results, indent=2, sort_keys=True) + "\n")
+    if a.mode == "check":
+        bad = [k for k, s in results.items() if s["scalar"] > a.max_scalar]
+        for k in bad:
+            print(f"lavapipe_jit: check failed: kernel {k} has {results[k]['scalar']} scalar float ops "
+                  f"(> {a.max_scalar}): its arithmetic runs lane by lane", file=sys.stderr)
+        return 1 if bad else 0
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
