@@ -4,9 +4,12 @@
 #include <cmath>
 #include <vector>
 
+#include "gpu/lobe_params.hpp"
 #include "models/f_comb.hpp"
+#include "models/model.hpp"
 #include "models/f_kub.hpp"
 #include "models/f_kub2.hpp"
+#include "models/f_kv.hpp"
 #include "models/lobe_variable.hpp"
 
 namespace fcomb {
@@ -109,7 +112,7 @@ TEST(Cubic, TailRuleRemovesTheBlowUp) {
 namespace fcomb {
 namespace {
 
-// The float32 F_COMB shader clamps its result only at 0 (shaders/include/fcomb/cubic.glsl). That is sound only if,
+// The float32 F_COMB shader clamps its result only at 0 (shaders/include/fcomb/f_comb.glsl). That is sound only if,
 // before the tail cut, both of its sides stay <= 1: check it over the whole domain and every source.
 TEST(Cubic, UnclampedShaderFormsStayInsideTheUnitRange) {
   constexpr double kMargin = -1e-12;
@@ -138,6 +141,41 @@ TEST(Cubic, UnclampedShaderFormsStayInsideTheUnitRange) {
       }
     }
   }
+}
+
+// F_COMB's GPU form c q(u) (fcomb/f_comb.glsl) is its two cubics divided by c = 1 - u/n. That is exact only if
+// both vanish at c = 0: check the division leaves no remainder beyond rounding, that c q(u) is the cubic, and
+// that the block holds the quotients, for every source and n. A cubic that does not vanish there (the minimax
+// F_COMB's tail) is refused by the remainder check, which is what keeps that model on the two-cubic select.
+TEST(Cubic, FcombSidesAreCTimesAQuadratic) {
+  for (double n = 1.0; n <= 10000.0; n *= 1.013) {
+    for (auto src : {CoeffSource::exact, CoeffSource::paper_closed_form, CoeffSource::paper_fit}) {
+      if (src != CoeffSource::exact && (n < 5.0 || n > 256.0)) continue;
+      const ModelInstance m(Model::f_comb, n, src);
+      const LobeShape& s = *m.shape();
+      ASSERT_TRUE(s.c_factored);
+      for (const auto* piece : {&s.head, &s.tail}) {
+        const CQuotient d = c_quotient(*piece, n);
+        double scale = 0.0;
+        for (int k = 0; k < 4; ++k) scale += std::abs((*piece)[k]) * std::pow(s.u_tail, k);
+        EXPECT_LE(std::abs(d.remainder) * std::pow(s.u_tail, 3), 1e-12 * scale) << "n=" << n;
+        for (int i = 0; i <= 50; ++i) {
+          const double u = s.u_tail * i / 50.0, c = 1.0 - u / n;
+          EXPECT_NEAR(c * (d.q[0] + u * (d.q[1] + u * d.q[2])), lobe_polynomial(*piece, u), 1e-12 * scale);
+        }
+      }
+      const CQuotient tail = c_quotient(s.tail, n);
+      const gpu::LobeParams b = gpu::lobe_params(m);
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(b.cubic[k], static_cast<float>(tail.q[k])) << k;
+      EXPECT_EQ(b.cubic[3], 0.0f);
+      EXPECT_EQ(b.epicenter[0], 1.0f);
+      EXPECT_EQ(b.epicenter[1], static_cast<float>(-kFkvSlope));
+      EXPECT_EQ(b.epicenter[2], 0.0f);
+    }
+  }
+  const ModelInstance minimax(Model::f_comb_minimax, 80.0);
+  EXPECT_FALSE(minimax.shape()->c_factored);
+  EXPECT_GT(std::abs(c_quotient(minimax.shape()->tail, 80.0).remainder), 1e-9);
 }
 
 }  // namespace

@@ -13,10 +13,13 @@ disassembles them with objdump and counts what matters for cost on an 8-lane AVX
 
 Usage:
   lavapipe_jit.py summary FCOMB_CORE --kernel NAME [--kernel NAME ...] [--asm-dir DIR] [--json FILE]
-  lavapipe_jit.py check FCOMB_CORE --kernel NAME [...] --max-scalar N
+  lavapipe_jit.py check FCOMB_CORE --kernel NAME [...] --max-scalar N [--against JSON]
       exit 1 when a kernel has more than N scalar float arithmetic instructions: the benchmark's arithmetic has
       been moved into llvmpipe's per-lane store loop (shaders/bench/keep_vector.glsl says why), so its timing
-      would measure the store.
+      would measure the store; with --against, also when a count moved more than 10 % from a committed summary
+      made by the same driver (the counts are deterministic for one Mesa and LLVM).
+  lavapipe_jit.py table JSON DOC [--check]
+      write (or check) DOC's block between <!-- BEGIN generated:jit --> and <!-- END generated:jit -->.
 Exit codes: 0 success, 1 a check failed, 2 bad usage or input (no zstd/objdump, the run failed), 77 skipped (the
 device is not llvmpipe, or its cache holds no ELF objects: another Mesa's cache format).
 """
@@ -57,6 +60,8 @@ def run_bench(fcomb, kernels, cache_dir):
         raise Refused(f"{' '.join(args)} failed ({r.returncode}): {r.stderr.strip().splitlines()[-1:]}")
     if "llvmpipe" not in r.stdout:
         raise Skipped("the device is not llvmpipe; its JIT code is not in Mesa's disk cache")
+    device = next((line for line in r.stdout.splitlines() if line.startswith("device: ")), "device: unknown")
+    return device[len("device: "):]
 
 
 def code_key(obj):
@@ -116,7 +121,66 @@ def kernel_objects(fcomb, kernel, baseline, work):
     return found
 
 
+BEGIN, END = "<!-- BEGIN generated:jit -->", "<!-- END generated:jit -->"
+COUNTS = ("total", "packed", "scalar", "divisions", "blends", "spills")
+
+
+def markdown(results, driver):
+    lines = ["| kernel | " + " | ".join(COUNTS) + " |", "|---|" + "---|" * len(COUNTS)]
+    for k, s in results.items():
+        lines.append(f"| `{k}` | " + " | ".join(str(s[c]) for c in COUNTS) + " |")
+    lines += ["", f"Instructions in the JIT object of each throughput kernel (64 evaluations), {driver}."]
+    return "\n".join(lines)
+
+
+def table_mode(argv):
+    if len(argv) not in (2, 3) or (len(argv) == 3 and argv[2] != "--check"):
+        raise Refused("usage: lavapipe_jit.py table JSON DOC [--check]")
+    try:
+        data = json.loads(pathlib.Path(argv[0]).read_text())
+        doc = pathlib.Path(argv[1]).read_text()
+        block = markdown(data["kernels"], data["driver"])
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise Refused(f"{e.__class__.__name__}: {e}")
+    if BEGIN not in doc or END not in doc:
+        raise Refused(f"{argv[1]} has no generated:jit block")
+    head, rest = doc.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    new = f"{head}{BEGIN}\n{block}\n{END}{tail}"
+    if len(argv) == 3:
+        if new != doc:
+            print(f"lavapipe_jit: {argv[1]}'s jit block differs from {argv[0]} (run without --check)",
+                  file=sys.stderr)
+            return 1
+        return 0
+    pathlib.Path(argv[1]).write_text(new)
+    return 0
+
+
+def moved(results, against, driver):
+    """Kernels whose counts moved more than 10 % from a committed summary of the same driver."""
+    data = json.loads(pathlib.Path(against).read_text())
+    if data.get("driver") != driver:
+        print(f"lavapipe_jit: {against} was made by {data.get('driver')}, not {driver}: counts not compared")
+        return []
+    bad = []
+    for k, s in results.items():
+        ref = data["kernels"].get(k)
+        if ref is None:
+            raise Refused(f"{against} has no kernel {k}")
+        for c in ("total", "divisions", "blends", "spills"):
+            if abs(s[c] - ref[c]) > 0.1 * max(ref[c], 10):
+                bad.append(f"{k} {c} {s[c]} (committed {ref[c]})")
+    return bad
+
+
 def main():
+    if len(sys.argv) > 1 and sys.argv[1] == "table":
+        try:
+            return table_mode(sys.argv[2:])
+        except Refused as e:
+            print(f"lavapipe_jit: error: {e}", file=sys.stderr)
+            return 2
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("mode", choices=["summary", "check"])
     ap.add_argument("fcomb", help="the fcomb-core (or fcomb) binary")
@@ -124,6 +188,7 @@ def main():
     ap.add_argument("--max-scalar", type=int, help="check: most scalar float arithmetic instructions allowed")
     ap.add_argument("--asm-dir", help="write each kernel's disassembly here as <kernel>.s")
     ap.add_argument("--json", help="write the summaries here")
+    ap.add_argument("--against", help="check: a committed summary (--json) to compare the counts with")
     try:
         a = ap.parse_args()
     except SystemExit as e:
@@ -138,11 +203,11 @@ def main():
             raise Refused(f"{a.fcomb}: not an executable")
         with tempfile.TemporaryDirectory(prefix="fcomb-jit-") as tmp:
             work = pathlib.Path(tmp)
-            run_bench(a.fcomb, ["blinn_phong"], work / "baseline")
+            driver = run_bench(a.fcomb, ["blinn_phong"], work / "baseline")
             baseline = cached_objects(work / "baseline")
             if not baseline:
                 raise Skipped("Mesa's disk cache holds no ELF objects (disabled, or another cache format)")
-            results = {}
+            results = {}  # in --kernel order
             for k in a.kernel:
                 objs = kernel_objects(a.fcomb, k, baseline, work)
                 lines = [line for obj in objs.values() for line in disassemble(obj)]
@@ -156,18 +221,19 @@ def main():
     except Skipped as e:
         print(f"lavapipe_jit: skipped: {e}")
         return SKIP
-    print("| kernel | total | packed | scalar | divisions | blends | spills |")
-    print("|---|---|---|---|---|---|---|")
-    for k, s in results.items():
-        print(f"| `{k}` | {s['total']} | {s['packed']} | {s['scalar']} | {s['divisions']} | {s['blends']} | "
-              f"{s['spills']} |")
+    print(markdown(results, driver))
     if a.json:
-        pathlib.Path(a.json).write_text(json.dumps(results, indent=2, sort_keys=True) + "\n")
+        pathlib.Path(a.json).write_text(json.dumps({"driver": driver, "kernels": results}, indent=2) + "\n")
     if a.mode == "check":
-        bad = [k for k, s in results.items() if s["scalar"] > a.max_scalar]
-        for k in bad:
-            print(f"lavapipe_jit: check failed: kernel {k} has {results[k]['scalar']} scalar float ops "
-                  f"(> {a.max_scalar}): its arithmetic runs lane by lane", file=sys.stderr)
+        bad = [f"kernel {k} has {s['scalar']} scalar float ops (> {a.max_scalar}): its arithmetic runs lane by lane"
+               for k, s in results.items() if s["scalar"] > a.max_scalar]
+        try:
+            bad += [f"moved more than 10 %: {m}" for m in (moved(results, a.against, driver) if a.against else [])]
+        except (OSError, ValueError, KeyError, Refused) as e:
+            print(f"lavapipe_jit: error: {a.against}: {e}", file=sys.stderr)
+            return 2
+        for b in bad:
+            print(f"lavapipe_jit: check failed: {b}", file=sys.stderr)
         return 1 if bad else 0
     return 0
 

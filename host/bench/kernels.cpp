@@ -29,7 +29,8 @@ constexpr Formulation kFormulations[] = {
     {"schlick_t_clamped", "schlick", "Schlick (t clamped)",  "t = sat(1 - c): (1 - t) / (n t + 1 - t)",           120},
     {"schlick_unclamped", "schlick", "Schlick (no clamp, probe)", "a probe: no cosine clamp (not a usable lobe)",  121},
     {"f_comb_t",      "f_comb", "F_COMB (t clamped)",        "u = n max(1 - c, 0): the clamp on t, before the multiply", 123},
-    {"f_comb_cq",     "f_comb", "F_COMB (c q(u), probe)",    "a probe: c q(u), 3 selects, 2-step Horner (a_k derived in the kernel)", 124},
+    {"f_comb_select", "f_comb", "F_COMB (two-cubic select)", "two-cubic coefficient select, one Horner: the library's form before issue 14", 124},
+    {"f_comb_cq_both", "f_comb", "F_COMB (c q(u), both)",    "c q(u), both quotients evaluated, the product selected", 125},
     {"f_comb_minimax_pp_both", "f_comb_minimax_pp", "F_COMB minimax per pixel (both)", "both segments' Horners in 1/n, results selected", 104},
 };
 // clang-format on

@@ -38,6 +38,18 @@ double cubic_bound(const std::array<double, 4>& b, double u, double U, double co
   return U * (6.5 * s + 2.0 * u * dp + coefficient_terms);
 }
 
+// Rounding bound of c q(u), q = q0 + u (q1 + u q2), the c-factored form of a shape's piece p(u) = (1 - u/n) q(u)
+// + r u^3 (fcomb_f_comb): q's Horner (2 mul + 2 add, 4 ULP of S = sum |q_k| u^k) and the q_k's storage (half an
+// ULP of S), u's 2 ULP through q', the product by c and, in float16, c = 1 - t (1 ULP of the result each), and
+// the remainder r u^3 the division leaves (0 to rounding, tests/lobe_params_test.cpp).
+double c_factored_bound(const std::array<double, 4>& p, double n, double c, double u, double U) {
+  const CQuotient d = c_quotient(p, n);
+  const double s = std::abs(d.q[0]) + u * (std::abs(d.q[1]) + u * std::abs(d.q[2]));
+  const double dq = std::abs(d.q[1] + 2.0 * u * d.q[2]);
+  const double value = std::abs(c * (d.q[0] + u * (d.q[1] + u * d.q[2])));
+  return U * (c * (4.5 * s + 2.0 * u * dq) + 2.0 * value) + std::abs(d.remainder) * u * u * u;
+}
+
 // The in-shader fits: each t-form coefficient is a cubic in n evaluated by Horner (6 ULP of sum |coef_j| n^j).
 double fit_coefficient_terms(double n, double t) {
   const auto f = f_kub2_fit_polynomials(n);
@@ -84,6 +96,9 @@ double tolerance_at(const Variant& v, const ModelInstance& ref, double c, double
     // Every host-coefficient lobe: the cubic that applies at u, plus, for the in-shader fits, what computing its
     // coefficients from n costs (the head's F_KV coefficients: 1 + 0.786 n t, 2 ULP each).
     const bool head = s->has_head() && u <= s->u_junction;
+    if (s->c_factored && !v.paper_fit_in_shader && !v.minimax_pp_in_shader) {
+      return c_factored_bound(s->piece_at(u), n, c, u, U) + floor;
+    }
     const double extra = v.minimax_pp_in_shader   ? minimax_pp_coefficient_terms(n, u, head)
                          : !v.paper_fit_in_shader ? 0.0
                          : head                   ? 6.0 * (1.0 + kFkvSlope * n * (u / n) * 2.0)

@@ -11,8 +11,10 @@ namespace fcomb::gpu {
 // Mirrors `struct FcombLobe { vec4 cubic; vec4 epicenter; vec4 shape; }`: vec4 members only, so the layout is
 // the same under std140 (UBO) and std430 (SSBO, push constants), and arrays of it have a 48-byte stride.
 struct alignas(16) LobeParams {
-  float cubic[4];      // b0..b3: the cubic in u = n (1 - c) (F_KUB, F_KUB2, F_COMB's falloff)
-  float epicenter[4];  // F_COMB's F_KV part as a cubic in u: 1, -(0.786 + 1/n), 0.786/n, 0
+  float cubic[4];      // b0..b3: the cubic in u = n (1 - c) (F_KUB, F_KUB2, the minimax F_COMB's falloff);
+                       // F_COMB: q0, q1, q2, 0 with F_KUB2 = c (q0 + q1 u + q2 u^2) (LobeShape::c_factored)
+  float epicenter[4];  // the minimax F_COMB's head quadratic; F_COMB: its F_KV = c (1 - 0.786 u) as 1, -0.786,
+                       // 0, 0; other models: F_KV as a cubic in u, 1, -(0.786 + 1/n), 0.786/n, 0 (unread)
   float shape[4];      // n, u_tail, u_connect, 0
 };
 static_assert(offsetof(LobeParams, cubic) == 0);
@@ -20,7 +22,8 @@ static_assert(offsetof(LobeParams, epicenter) == 16);
 static_assert(offsetof(LobeParams, shape) == 32);
 static_assert(sizeof(LobeParams) == 48);
 
-// The block for one instance: its LobeShape (head as epicenter, tail as cubic, (n, u_tail, u_junction) as shape).
+// The block for one instance: its LobeShape (head as epicenter, tail as cubic, (n, u_tail, u_junction) as shape;
+// a c-factored shape's quotients instead of its cubics).
 // Models without coefficients only fill shape.x = n; F_KUB/F_KUB2 have u_junction = -1 (never true). Conversion to
 // float rounds each value to nearest.
 LobeParams lobe_params(const ModelInstance& m);

@@ -29,6 +29,7 @@ LobeShape f_comb_shape(const FcombParameters& p) {
   LobeShape s = single_cubic_shape(p.kub2);
   s.head = {1.0, -(kFkvSlope + 1.0 / p.n), kFkvSlope / p.n, 0.0};
   s.u_junction = p.u_connect;
+  s.c_factored = true;
   return s;
 }
 

@@ -22,7 +22,8 @@
 #define FCOMB_BENCH_SCHLICK_UNCLAMPED 121  // a probe: the library's arithmetic without the clamp
 #define FCOMB_BENCH_SCHLICK_U_FORM 122    // c / (n (1 - c) + c): the library's form before issue 14
 #define FCOMB_BENCH_F_COMB_T 123          // u = n max(1 - c, 0): the clamp on t, before the multiply
-#define FCOMB_BENCH_F_COMB_CQ 124         // a probe: c q(u), three selects, two-step Horner
+#define FCOMB_BENCH_F_COMB_SELECT 124     // the two-cubic select: the library's form before issue 14
+#define FCOMB_BENCH_F_COMB_CQ_BOTH 125    // c q(u) with both quotients evaluated, the result selected
 #define FCOMB_BENCH_F_PIECES 110          // fcomb_f_pieces on the block copied once per invocation (selects)
 #define FCOMB_BENCH_F_PIECES_INDEXED 111  // fcomb_f_pieces_at with coeff[i] loaded from the buffer (computed index)
 
@@ -52,7 +53,8 @@ float fcomb_bench_model(int model, float c, FcombLobe lobe) {
     case FCOMB_BENCH_SCHLICK_UNCLAMPED: return fcomb_schlick_unclamped(c, lobe.shape.x);
     case FCOMB_BENCH_SCHLICK_U_FORM: return fcomb_schlick_u_form(c, lobe.shape.x);
     case FCOMB_BENCH_F_COMB_T: return fcomb_f_comb_t(c, lobe);
-    case FCOMB_BENCH_F_COMB_CQ: return fcomb_f_comb_cq(c, lobe);
+    case FCOMB_BENCH_F_COMB_SELECT: return fcomb_f_comb_select(c, lobe);
+    case FCOMB_BENCH_F_COMB_CQ_BOTH: return fcomb_f_comb_cq_both(c, lobe);
     case FCOMB_BENCH_F_COMB_MINIMAX_PP_BOTH: return fcomb_f_comb_minimax(c, fcomb_f_comb_minimax_from_n_both(lobe.shape.x));
   }
   return fcomb_specular(model, c, lobe);

@@ -123,6 +123,16 @@ TEST_F(Conform, FailsOnAMissingCosineClamp) {
   ASSERT_FALSE(r.results.at(0).worst.empty());
 }
 
+// The shader of the two-cubic block over the c q(u) block: what an engine that updated fcomb's host code but not
+// its GLSL would run. Wrong on most of the lobe, so most results fail.
+TEST_F(Conform, FailsOnTheTwoCubicSelectOverTheQuotientBlock) {
+  ConformOptions o = small({"f_comb"});
+  o.spirv_override = kernel("broken_f_comb_two_cubic.comp.spv");
+  const ConformReport r = run_conformance(*device_, o);
+  EXPECT_FALSE(r.passed());
+  EXPECT_GT(r.results.at(0).failures, r.results.at(0).checked / 4);
+}
+
 TEST_F(Conform, FailsOnAMissingResultClamp) {
   ConformOptions o = small({"f_kub2"});
   o.spirv_override = kernel("broken_no_result_clamp.comp.spv");

@@ -17,4 +17,19 @@ float fcomb_cubic_lobe(float u, vec4 b, float u_tail) {
   return u < u_tail ? max(p, 0.0) : 0.0;
 }
 
+// A head cubic up to the junction, a tail cubic up to the cut, 0 beyond: the block read as two cubics in u
+// (FcombLobe.epicenter up to shape.z, .cubic up to shape.y). The junction selects a coefficient vector and one
+// Horner runs: no divergent branch on SIMD hardware. The minimax F_COMB evaluates this way; F_COMB did until its
+// sides were written as c q(u) (fcomb_f_comb), which on lavapipe costs half as much (docs/lavapipe-costs.md).
+// Domain: any c (c > 1 acts as 1; c <= 0 and NaN give 0), n in [1, 10000]. Result >= 0.
+// Error vs the double formula: as fcomb_cubic_lobe. Cost: 1 add, 1 mul, 1 cmp, 1 select (u), 1 cmp + 4 select
+// (coefficients), 3 mad, 1 max, 1 cmp, 1 select.
+float fcomb_two_cubic_lobe(float c, FcombLobe lobe) {
+  float u = fcomb_lobe_u_from_cosine(c, lobe.shape.x);
+  vec4 head = lobe.epicenter;
+  vec4 tail = lobe.cubic;
+  vec4 k = u <= lobe.shape.z ? head : tail;
+  return fcomb_cubic_lobe(u, k, lobe.shape.y);
+}
+
 #endif  // FCOMB_CUBIC_GLSL

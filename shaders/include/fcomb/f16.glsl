@@ -52,17 +52,36 @@ float16_t fcomb_f_kub2_f16(float16_t t, FcombLobe16 lobe) {
   return fcomb_f_kub_f16(t, lobe);
 }
 
-// F_COMB: coefficient select between the epicenter quadratic and F_KUB2. Cost: 1 mul, 1 cmp, 4 select,
-// fcomb_cubic_lobe_f16 (+ t clamp).
+// F_COMB as c q(u) (fcomb_f_comb: FcombLobe.cubic holds F_KUB2's quotient q0..q2), c = 1 - t, u = n t; clamped
+// to [0, 1] as fcomb_cubic_lobe_f16. Cost: 1 mul, 1 cmp, 3 select, 2 mad, 1 add, 1 mul, 1 cmp, 1 select, 1 clamp
+// (+ t clamp).
 float16_t fcomb_f_comb_f16(float16_t t, FcombLobe16 lobe) {
   t = fcomb_clamp_t_f16(t);
   float16_t u = lobe.shape.x * t;
-  f16vec4 k = u <= lobe.shape.z ? lobe.epicenter : lobe.cubic;
+  float16_t q0_tail = lobe.cubic.x;
+  float16_t q1_tail = lobe.cubic.y;
+  float16_t q2_tail = lobe.cubic.z;
+  bool epicenter = u <= lobe.shape.z;
+  float16_t q0 = epicenter ? float16_t(1.0) : q0_tail;
+  float16_t q1 = epicenter ? float16_t(-0.786) : q1_tail;
+  float16_t q2 = epicenter ? float16_t(0.0) : q2_tail;
+  float16_t f = clamp((float16_t(1.0) - t) * (q0 + u * (q1 + u * q2)), float16_t(0.0), float16_t(1.0));
+  return u < lobe.shape.y ? f : float16_t(0.0);
+}
+
+// The minimax F_COMB: coefficient select between the head quadratic and the tail cubic (fcomb_two_cubic_lobe).
+// Cost: 1 mul, 1 cmp, 4 select, fcomb_cubic_lobe_f16 (+ t clamp).
+float16_t fcomb_f_comb_minimax_f16(float16_t t, FcombLobe16 lobe) {
+  t = fcomb_clamp_t_f16(t);
+  float16_t u = lobe.shape.x * t;
+  f16vec4 head = lobe.epicenter;
+  f16vec4 tail = lobe.cubic;
+  f16vec4 k = u <= lobe.shape.z ? head : tail;
   return fcomb_cubic_lobe_f16(u, k, lobe.shape.y);
 }
 
 // The float16 model by GLSL id (the catalogue's kFloat16 rows), shared by the conformance and throughput
-// kernels; with a constant id the switch folds away. The minimax F_COMB is F_COMB's code on its own block.
+// kernels; with a constant id the switch folds away.
 // Other ids: the caller's `fallback`. Cost: the model's.
 float16_t fcomb_specular_f16(int model, float16_t t, FcombLobe16 lobe, float16_t fallback) {
   switch (model) {
@@ -70,7 +89,7 @@ float16_t fcomb_specular_f16(int model, float16_t t, FcombLobe16 lobe, float16_t
     case FCOMB_MODEL_F_KUB: return fcomb_f_kub_f16(t, lobe);
     case FCOMB_MODEL_F_KUB2: return fcomb_f_kub2_f16(t, lobe);
     case FCOMB_MODEL_F_COMB: return fcomb_f_comb_f16(t, lobe);
-    case FCOMB_MODEL_F_COMB_MINIMAX: return fcomb_f_comb_f16(t, lobe);
+    case FCOMB_MODEL_F_COMB_MINIMAX: return fcomb_f_comb_minimax_f16(t, lobe);
   }
   return fallback;
 }

@@ -39,7 +39,7 @@ FcombLobe fcomb_minimax_pp_block(float n, vec4 h, vec4 b) {
 
 // The minimax F_COMB block from n (fcomb, issue 13): select the segment's coefficients, then one Horner in x = 1/n.
 // Domain: any n (clamped to [1, 10000]; NaN gives an undefined but finite block). Use the block with
-// fcomb_f_comb_minimax (or fcomb_f_comb), once per light.
+// fcomb_f_comb_minimax, once per light.
 // Error vs c^n (with fcomb_f_comb_minimax): <= 0.00524 max abs for every real n in [1, 10000] (measured on 20000+
 // log-spaced n, tests/minimax_pp_test.cpp pins <= 0.0053); F jumps by up to ~0.011 at the junction.
 // Error vs the double formula (float32): <= 2e-6 absolute on the lobe (tests/minimax_pp_test.cpp; `fcomb conform`
@@ -72,7 +72,7 @@ FcombLobe fcomb_f_comb_minimax_from_n_both(float n) {
 // Per-pixel minimax F_COMB at one cosine: the block from n, then the lobe. For one light; with several, compute
 // the block once and call fcomb_f_comb_minimax per light.
 // Domain: any c (c > 1 acts as 1; c <= 0 and NaN give 0), n clamped to [1, 10000]. Result in [0, 1].
-// Error vs c^n: <= 0.00524 max abs, n in [1, 10000]. Cost: fcomb_f_comb_minimax_from_n + fcomb_f_comb.
+// Error vs c^n: <= 0.00524 max abs, n in [1, 10000]. Cost: fcomb_f_comb_minimax_from_n + fcomb_f_comb_minimax.
 float fcomb_f_comb_minimax_pp(float c, float n) {
   return fcomb_f_comb_minimax(c, fcomb_f_comb_minimax_from_n(n));
 }

@@ -1,8 +1,8 @@
 #version 450
-// A deliberately wrong F_COMB: the cosine is not clamped, so c > 1 (unnormalised vectors) extrapolates the
-// epicenter quadratic above 1 and c < 0 reaches the cubic far outside its fit. The harness must fail it.
+// A deliberately wrong F_COMB: the library's c q(u) form without the cosine clamp, so c > 1 (unnormalised vectors)
+// gives u < 0, the epicenter side, and c (1 - 0.786 u) > 1. The harness must fail it.
 #extension GL_GOOGLE_include_directive : require
-#include "fcomb/cubic.glsl"
+#include "fcomb/f_kv.glsl"
 
 layout(constant_id = 0) const int FCOMB_MODEL = FCOMB_MODEL_F_COMB;
 layout(local_size_x_id = 1) in;
@@ -17,6 +17,9 @@ void main() {
   float c = cosines[i % grid.cosine_count];
   FcombLobe lobe = lobes[i / grid.cosine_count];
   float u = fcomb_lobe_u(c, lobe.shape.x);
-  vec4 k = u <= lobe.shape.z ? lobe.epicenter : lobe.cubic;
-  results[i] = u <= lobe.shape.y ? k.x + u * (k.y + u * (k.z + u * k.w)) : 0.0;
+  bool epicenter = u <= lobe.shape.z;
+  float q0 = epicenter ? 1.0 : lobe.cubic.x;
+  float q1 = epicenter ? -FCOMB_F_KV_SLOPE : lobe.cubic.y;
+  float q2 = epicenter ? 0.0 : lobe.cubic.z;
+  results[i] = u < lobe.shape.y ? c * (q0 + u * (q1 + u * q2)) : 0.0;
 }
