@@ -31,6 +31,8 @@ constexpr Formulation kFormulations[] = {
     {"f_comb_t",      "f_comb", "F_COMB (t clamped)",        "u = n max(1 - c, 0): the clamp on t, before the multiply", 123},
     {"f_comb_select", "f_comb", "F_COMB (two-cubic select)", "two-cubic coefficient select, one Horner: the library's form before issue 14", 124},
     {"f_comb_cq_both", "f_comb", "F_COMB (c q(u), both)",    "c q(u), both quotients evaluated, the product selected", 125},
+    {"f_comb_minimax_both", "f_comb_minimax", "F_COMB minimax (both sides)", "both polynomials evaluated, the value selected", 126},
+    {"f_comb_minimax_select", "f_comb_minimax", "F_COMB minimax (two-cubic select)", "two-cubic select over the whole block: the library's form before issue 14", 127},
     {"f_comb_minimax_pp_both", "f_comb_minimax_pp", "F_COMB minimax per pixel (both)", "both segments' Horners in 1/n, results selected", 104},
 };
 // clang-format on

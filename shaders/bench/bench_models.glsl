@@ -24,6 +24,8 @@
 #define FCOMB_BENCH_F_COMB_T 123          // u = n max(1 - c, 0): the clamp on t, before the multiply
 #define FCOMB_BENCH_F_COMB_SELECT 124     // the two-cubic select: the library's form before issue 14
 #define FCOMB_BENCH_F_COMB_CQ_BOTH 125    // c q(u) with both quotients evaluated, the result selected
+#define FCOMB_BENCH_F_COMB_MINIMAX_SELECT 127  // the two-cubic select over the whole block: before issue 14
+#define FCOMB_BENCH_F_COMB_MINIMAX_BOTH 126  // the minimax F_COMB's two polynomials evaluated, the value selected
 #define FCOMB_BENCH_F_PIECES 110          // fcomb_f_pieces on the block copied once per invocation (selects)
 #define FCOMB_BENCH_F_PIECES_INDEXED 111  // fcomb_f_pieces_at with coeff[i] loaded from the buffer (computed index)
 
@@ -55,6 +57,8 @@ float fcomb_bench_model(int model, float c, FcombLobe lobe) {
     case FCOMB_BENCH_F_COMB_T: return fcomb_f_comb_t(c, lobe);
     case FCOMB_BENCH_F_COMB_SELECT: return fcomb_f_comb_select(c, lobe);
     case FCOMB_BENCH_F_COMB_CQ_BOTH: return fcomb_f_comb_cq_both(c, lobe);
+    case FCOMB_BENCH_F_COMB_MINIMAX_BOTH: return fcomb_f_comb_minimax_both(c, lobe);
+    case FCOMB_BENCH_F_COMB_MINIMAX_SELECT: return fcomb_f_comb_minimax_select(c, lobe);
     case FCOMB_BENCH_F_COMB_MINIMAX_PP_BOTH: return fcomb_f_comb_minimax(c, fcomb_f_comb_minimax_from_n_both(lobe.shape.x));
   }
   return fcomb_specular(model, c, lobe);

@@ -78,4 +78,21 @@ float fcomb_f_comb_cq_both(float c, FcombLobe lobe) {
   return u < lobe.shape.y ? f : 0.0;
 }
 
+// The minimax F_COMB with both sides' polynomials evaluated and the value selected (one select instead of four):
+// the head quadratic 1 + u (a1 + u a2) and the tail cubic. The same roundings as the coefficient select (the
+// head's fourth coefficient is 0 and its first 1, so its three-step Horner is this two-step one exactly).
+float fcomb_f_comb_minimax_both(float c, FcombLobe lobe) {
+  float u = fcomb_lobe_u_from_cosine(c, lobe.shape.x);
+  float head = 1.0 + u * (lobe.epicenter.y + u * lobe.epicenter.z);
+  float tail = lobe.cubic.x + u * (lobe.cubic.y + u * (lobe.cubic.z + u * lobe.cubic.w));
+  float p = u <= lobe.shape.z ? head : tail;
+  float f = max(p, 0.0);
+  return u < lobe.shape.y ? f : 0.0;
+}
+
+// The minimax F_COMB as the library wrote it before issue 14: the two-cubic select over the whole block.
+float fcomb_f_comb_minimax_select(float c, FcombLobe lobe) {
+  return fcomb_two_cubic_lobe(c, lobe);
+}
+
 #endif  // FCOMB_BENCH_F_COMB_FORMS_GLSL
