@@ -47,11 +47,17 @@ add_test(NAME lavapipe_costs_doc COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python 
 # The benchmark's kernels stay 8 lanes wide on lavapipe: no arithmetic moved into llvmpipe's per-lane store loop
 # (shaders/bench/keep_vector.glsl). Read from the JIT code in Mesa's disk cache (tools/lavapipe_jit.py); skipped
 # where the device is not llvmpipe or the cache format is another Mesa's. It fails on the kernels without the
-# barrier (319 scalar float ops in schlick_u_form; docs/lavapipe-costs.md).
+# barrier (319 scalar float ops in schlick_u_form; docs/lavapipe-costs.md), and where a kernel's instruction counts
+# moved more than 10 % from the committed summary made by the same driver.
 add_test(NAME bench_kernels_vector COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/lavapipe_jit.py check
-         $<TARGET_FILE:fcomb-core> --kernel schlick_u_form --kernel f_comb --kernel f_comb_minimax_pp --max-scalar 0)
+         $<TARGET_FILE:fcomb-core> --kernel schlick_u_form --kernel f_comb --kernel f_comb_minimax_pp --max-scalar 0
+         --against ${PROJECT_SOURCE_DIR}/report/data/lavapipe_jit.json)
 set_tests_properties(bench_kernels_vector PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan
                      SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# docs/lavapipe-costs.md's JIT table is what the committed summary (tools/lavapipe_jit.py --json) gives.
+add_test(NAME lavapipe_jit_doc COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/lavapipe_jit.py table
+         ${PROJECT_SOURCE_DIR}/report/data/lavapipe_jit.json ${PROJECT_SOURCE_DIR}/docs/lavapipe-costs.md --check)
 
 # The command line: exit codes, one-line errors, well-formed JSON, no half-written files.
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:fcomb>)

@@ -15,7 +15,8 @@ wrote, committed):
     conformance    conform.json          (fcomb conform --validation --json)
     render-fig8    render/fig8/{teapot,robot}_metrics.json  (fcomb compare, tools/render_metrics.sh)
     render-beyond  render/beyond/teapot_metrics.json        (same)
-    speed          ../report.json         (fcomb report: the benchmark joined with the conformance bands)
+    speed          ../report.json         (fcomb report: the benchmark joined with the conformance bands), and the
+                   spread of each compute ratio over that run and the reruns in reruns/bench_*.json
 
 Usage:
     readme_tables.py write [--readme README.md] [--data report/data]   rewrite every block in place
@@ -176,19 +177,36 @@ def render_beyond(data):
     return render_table([(os.path.join(data, "render", "beyond", "teapot_metrics.json"), "Teapot", labels(data))])
 
 
+def coherent_ratios(bench):
+    """kernel name -> median time / pow of the coherent compute run of one `fcomb bench --json` file."""
+    run = next((t for t in bench.get("throughput", []) if t.get("distribution") == "coherent"), None)
+    if run is None:
+        raise BadInput("a bench file has no coherent throughput run")
+    return {k["name"]: k["ratio_to_pow"]["median"] for k in run["kernels"]}
+
+
 def speed(data):
     report = load_json(os.path.join(os.path.dirname(data), "report.json"))
     label = labels(data)
+    rerun_dir = os.path.join(data, "reruns")
+    reruns = sorted(f for f in os.listdir(rerun_dir) if f.endswith(".json")) if os.path.isdir(rerun_dir) else []
+    runs = [coherent_ratios(load_json(os.path.join(data, "bench.json")))]
+    runs += [coherent_ratios(load_json(os.path.join(rerun_dir, f))) for f in reruns]
 
     def ratio(x):
         return "" if x is None else f"{x:.2f}"
 
-    out = ["| model | compute time / pow | same, shuffled inputs | full-screen pass / pow | max abs error, n in [32, 100) |",
-           "|---|---|---|---|---|"]
+    def spread(name):
+        values = [r[name] for r in runs if name in r]
+        return f"{min(values):.2f}–{max(values):.2f}" if len(values) == len(runs) else ""
+
+    out = [f"| model | compute time / pow | range over {len(runs)} runs | same, shuffled inputs | "
+           "full-screen pass / pow | max abs error, n in [32, 100) |",
+           "|---|---|---|---|---|---|"]
     for m in report["models"]:
         band = next((b for b in m.get("bands") or [] if b["band"] == "[32, 100)"), None)
         error = sci(band["max_abs"]) if band else "—"
-        out.append(f"| {label.get(m['name'], m['name'])} | {ratio(m.get('ratio_to_pow'))} | "
+        out.append(f"| {label.get(m['name'], m['name'])} | {ratio(m.get('ratio_to_pow'))} | {spread(m['name'])} | "
                    f"{ratio(m.get('ratio_to_pow_divergent'))} | {ratio(m.get('fragment_fullscreen_ratio_to_pow'))} | "
                    f"{error} |")
     return out
