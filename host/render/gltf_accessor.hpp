@@ -16,7 +16,10 @@ class Model;
 namespace fcomb::render {
 
 // An accessor without a bufferView is allocated here (zeros); this bounds what a few bytes of JSON can ask for.
-inline constexpr std::size_t kMaxZeroAccessorElements = std::size_t{1} << 24;
+// 2^20: a 1 KB file with a 15-million-element zero POSITION (2^24 allowed it) kept the sanitizer build's loader
+// busy past the fuzzer's 10 s timeout (ctest fuzz_bounded); real assets use such accessors as sparse bases of a
+// mesh's vertex count.
+inline constexpr std::size_t kMaxZeroAccessorElements = std::size_t{1} << 20;
 
 // An accessor's elements, tightly packed (no stride, no matrix column padding), components little-endian as in
 // the file.

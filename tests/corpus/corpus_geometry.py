@@ -9,7 +9,7 @@ import copy
 import struct
 
 FLOAT, UBYTE, USHORT, UINT = 5126, 5121, 5123, 5125
-ZERO_ACCESSOR_LIMIT = 1 << 24  # kMaxZeroAccessorElements in host/render/gltf_accessor.hpp
+ZERO_ACCESSOR_LIMIT = 1 << 20  # kMaxZeroAccessorElements in host/render/gltf_accessor.hpp
 
 
 def geometry_cases(c, base, gltf_bytes, pack_positions):
@@ -65,8 +65,8 @@ def geometry_cases(c, base, gltf_bytes, pack_positions):
     def zero_limit(doc, data):
         no_view(doc, data)
         doc["accessors"][0]["count"] = ZERO_ACCESSOR_LIMIT + 1
-    add("accessor_no_bufferview_over_limit.gltf", zero_limit, 2, r"limit for zero-filled accessors is 16777216",
-        "POSITION without bufferView, 2^24 + 1 elements (fcomb's limit)")
+    add("accessor_no_bufferview_over_limit.gltf", zero_limit, 2, r"limit for zero-filled accessors is 1048576",
+        "POSITION without bufferView, 2^20 + 1 elements (fcomb's limit)")
 
     add("sparse_indices_not_increasing.gltf", sparse([3, 1], inside), 2, r"sparse indices.*must strictly increase",
         "sparse indices 3, 1")

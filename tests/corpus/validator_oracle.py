@@ -50,7 +50,7 @@ LIMITS = [
      r"fcomb implements glTF 2\.0|which fcomb does not implement", "the spec: such an asset cannot be loaded right"),
     ("extras.fcomb is checked", r"extras\.fcomb", "fcomb's own material data: shininess > 0, a known model"),
     ("world transforms must stay finite", r"world transform is not finite", "float overflow of node products"),
-    ("zero-filled accessors are at most 2^24 elements", r"limit for zero-filled accessors",
+    ("zero-filled accessors are at most 2^20 elements", r"limit for zero-filled accessors",
      "an accessor without a bufferView is allocated from a few bytes of JSON"),
 ]
 

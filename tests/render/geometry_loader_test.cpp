@@ -185,7 +185,7 @@ TEST_F(GeometryLoaderTest, AnAccessorWithoutABufferViewIsZeros) {
   d.g.json["meshes"][0]["primitives"][0]["attributes"].erase("NORMAL");
   const Scene z = load(d.g);  // all-degenerate: loads; the renderer draws nothing of it
   EXPECT_EQ(z.primitives.at(0).positions, std::vector<glm::vec3>(3, glm::vec3(0.0f)));
-  d.g.json["accessors"][zeros]["count"] = (std::size_t{1} << 24) + 3;
+  d.g.json["accessors"][zeros]["count"] = kMaxZeroAccessorElements + 3;
   EXPECT_NE(error_of(d.g).find("limit for zero-filled accessors"), std::string::npos);
 }
 
