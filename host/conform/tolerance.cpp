@@ -41,7 +41,7 @@ double cubic_bound(const std::array<double, 4>& b, double u, double U, double co
 // Rounding bound of c q(u), q = q0 + u (q1 + u q2), the c-factored form of a shape's piece p(u) = (1 - u/n) q(u)
 // + r u^3 (fcomb_f_comb): q's Horner (2 mul + 2 add, 4 ULP of S = sum |q_k| u^k) and the q_k's storage (half an
 // ULP of S), u's 2 ULP through q', the product by c and, in float16, c = 1 - t (1 ULP of the result each), and
-// the remainder r u^3 the division leaves (0 to rounding, tests/lobe_params_test.cpp).
+// the remainder r u^3 the division leaves (0 to rounding, Cubic.FcombSidesAreCTimesAQuadratic).
 double c_factored_bound(const std::array<double, 4>& p, double n, double c, double u, double U) {
   const CQuotient d = c_quotient(p, n);
   const double s = std::abs(d.q[0]) + u * (std::abs(d.q[1]) + u * std::abs(d.q[2]));

@@ -23,13 +23,14 @@ LobeParams lobe_params(const ModelInstance& m) {
   put(p.shape, n, n, -1.0, 0.0);
   if (const LobeShape* s = m.shape()) {
     if (s->has_head()) put(p.epicenter, s->head[0], s->head[1], s->head[2], s->head[3]);
-    put(p.cubic, s->tail[0], s->tail[1], s->tail[2], s->tail[3]);
     if (s->c_factored) {
       // F_COMB evaluates both sides as c q(u): the tail's quotient here, the head's (1, -0.786, 0) as well, so
       // the block reads as what the shader computes (which takes the head's from constants).
       const CQuotient tail = c_quotient(s->tail, n);
       put(p.cubic, tail.q[0], tail.q[1], tail.q[2], 0.0);
       put(p.epicenter, 1.0, -kFkvSlope, 0.0, 0.0);
+    } else {
+      put(p.cubic, s->tail[0], s->tail[1], s->tail[2], s->tail[3]);
     }
     put(p.shape, n, s->u_tail, s->u_junction, 0.0);
   }

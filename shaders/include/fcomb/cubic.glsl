@@ -19,8 +19,9 @@ float fcomb_cubic_lobe(float u, vec4 b, float u_tail) {
 
 // A head cubic up to the junction, a tail cubic up to the cut, 0 beyond: the block read as two cubics in u
 // (FcombLobe.epicenter up to shape.z, .cubic up to shape.y). The junction selects a coefficient vector and one
-// Horner runs: no divergent branch on SIMD hardware. The minimax F_COMB evaluates this way; F_COMB did until its
-// sides were written as c q(u) (fcomb_f_comb), which on lavapipe costs half as much (docs/lavapipe-costs.md).
+// Horner runs: no divergent branch on SIMD hardware. The generic evaluation of a two-cubic block; F_COMB used it
+// until its sides were written as c q(u) (fcomb_f_comb), and the minimax F_COMB until its head's 1 and 0 became
+// constants (fcomb_f_comb_minimax): both are cheaper on lavapipe (docs/lavapipe-costs.md).
 // Domain: any c (c > 1 acts as 1; c <= 0 and NaN give 0), n in [1, 10000]. Result >= 0.
 // Error vs the double formula: as fcomb_cubic_lobe. Cost: 1 add, 1 mul, 1 cmp, 1 select (u), 1 cmp + 4 select
 // (coefficients), 3 mad, 1 max, 1 cmp, 1 select.
