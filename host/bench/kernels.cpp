@@ -17,6 +17,8 @@ struct Formulation {
 };
 // clang-format off
 constexpr Formulation kFormulations[] = {
+    {"fast_pow_builtin_exp2", "fast_pow", "fast pow (builtin exp2, probe)", "a probe: the fitted log2, the builtin exp2 (not fast_pow's error)", 128},
+    {"fast_pow_builtin_log2", "fast_pow", "fast pow (builtin log2, probe)", "a probe: the builtin log2, the fitted exp2 (not fast_pow's error)", 129},
     {"f_comb_branch", "f_comb", "F_COMB (branch)",           "if epicenter F_KV else F_KUB2 (the paper's form)",  101},
     {"f_comb_both",   "f_comb", "F_COMB (both sides)",       "both sides evaluated (F_KV in c), result selected", 102},
     {"f_comb_both_u", "f_comb", "F_COMB (both sides, u)",    "both sides evaluated in u, result selected",        103},

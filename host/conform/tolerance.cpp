@@ -11,6 +11,7 @@
 #include "models/f_comb_minimax_pp.hpp"
 #include "models/f_kub2.hpp"
 #include "models/f_kv.hpp"
+#include "models/fast_pow.hpp"
 #include "models/lobe_shape.hpp"
 #include "models/lobe_variable.hpp"
 
@@ -88,6 +89,28 @@ double minimax_pp_coefficient_terms(double n, double u, bool head) {
   return total;
 }
 
+// fcomb_fast_pow against its double formula (the same float32 cubics): the split of c and x = m - 1 are exact;
+// log2's Horner (3 mul + 3 add) and x p costs 7 ULP of its terms S, adding e 1 ULP of L; n (rounded to float,
+// half an ULP) times L 1 ULP of y. An error d in y moves q(f) by q'/q d <= 0.75 d relative (ln2 = 0.69 for the
+// exact 2^f). floor(y) and f = y - floor(y) are exact, and where the GPU's y and the reference's fall on either
+// side of an integer, q(1) = 2 q(0) to the constants' rounding (1 ULP). q's Horner: 6 ULP of 1 + sum |q_k| f^k.
+double fast_pow_bound(double c, double n, double U, double value) {
+  if (c <= 0.0) return 0.0;
+  using namespace fast_pow_constants;
+  const double L = fast_pow_log2(c);
+  int e = 0;
+  double m = std::frexp(c, &e);
+  if (m < kFastPowSplit) m *= 2.0;
+  const double ax = std::abs(m - 1.0);
+  const double S = ax * (std::abs(kLog2P[0]) + ax * (std::abs(kLog2P[1]) + ax * (std::abs(kLog2P[2]) + ax * std::abs(kLog2P[3]))));
+  const double dL = U * (7.0 * S + std::abs(L));
+  const double y = std::max(n * L, -127.0);
+  const double dy = n * dL + 1.5 * U * std::abs(y);
+  const double f = y - std::floor(y);
+  const double Sq = 1.0 + f * (std::abs(kExp2Q[0]) + f * (std::abs(kExp2Q[1]) + f * std::abs(kExp2Q[2])));
+  return value * (0.75 * dy + U * (6.0 * Sq + 1.0));
+}
+
 // The tolerance of the reference at cosine c (already clamped to [0, 1]) with value `value`.
 double tolerance_at(const Variant& v, const ModelInstance& ref, double c, double value) {
   const double U = ulp(v.precision), n = ref.n(), u = lobe_u(c, n);
@@ -130,6 +153,7 @@ double tolerance_at(const Variant& v, const ModelInstance& ref, double c, double
       const double ku = kFkvSlope * u;
       return U * c * (3.5 * ku + 3.0 * std::abs(1.0 - ku)) + floor;
     }
+    case Model::fast_pow: return fast_pow_bound(c, n, U, value) + floor;
     case Model::f_kub:
     case Model::f_kub2:
     case Model::f_comb:

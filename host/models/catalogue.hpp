@@ -18,7 +18,18 @@
 namespace fcomb {
 
 // The lobes of c with a double-precision reference (ModelInstance). The order is the catalogue's lobe rows'.
-enum class Model { blinn_phong, phong, schlick, spherical_gaussian, f_kv, f_kub, f_kub2, f_comb, f_comb_minimax };
+enum class Model {
+  blinn_phong,
+  phong,
+  schlick,
+  spherical_gaussian,
+  f_kv,
+  f_kub,
+  f_kub2,
+  f_comb,
+  f_comb_minimax,
+  fast_pow,
+};
 
 // How a row is evaluated on the GPU, which decides the parameter block and the CPU reference.
 enum class Evaluator {
@@ -84,6 +95,8 @@ inline constexpr std::array kCatalogue{
   CatalogueEntry{"f_comb",             "F_COMB",                  7, Evaluator::lobe,               Model::f_comb,               kAllSources, kRender | kConform | kBench | kFloat16 | kBudget | kExportable, "c q(u): 3 selects, two-step Horner, times c (the library's form)"},
   CatalogueEntry{"f_comb_minimax",     "F_COMB minimax (fcomb)",  9, Evaluator::lobe,               Model::f_comb_minimax,       kExactOnly | source_bit(CoeffSource::per_pixel_fit),
                                                                                                                                              kRender | kConform | kBench | kFloat16 | kBudget | kExportable, "fcomb's minimax fit, F_COMB's shape"},
+  CatalogueEntry{"fast_pow",           "fast pow (fcomb)",       11, Evaluator::lobe,               Model::fast_pow,             0,           kRender | kConform | kBench | kBudget,
+                 "exp2(n log2 c) by two pinned cubics and bit operations (2.2e-4)"},
   CatalogueEntry{"f_comb_fit",         "F_COMB (fits in shader)", 8, Evaluator::lobe_fit_in_shader, Model::f_comb,               source_bit(CoeffSource::paper_fit),
                                                                                                                                              kRender | kConform | kBench, "coefficients from n in the shader"},
   CatalogueEntry{"f_comb_minimax_pp",  "F_COMB minimax per pixel", 10, Evaluator::lobe_fit_in_shader, Model::f_comb_minimax,     source_bit(CoeffSource::per_pixel_fit),
@@ -117,7 +130,7 @@ inline constexpr auto kAllModels = [] {
 
 // Each Model has exactly one lobe row, and the enum's values are 0..k-1: a Model without a row (or a row whose
 // model is listed twice) does not compile. Extend the last name here together with the enum.
-static_assert(static_cast<std::size_t>(Model::f_comb_minimax) + 1 == kAllModels.size(),
+static_assert(static_cast<std::size_t>(Model::fast_pow) + 1 == kAllModels.size(),
               "every fcomb::Model needs exactly one Evaluator::lobe row in kCatalogue");
 static_assert([] {
   for (std::size_t i = 0; i < kAllModels.size(); ++i) {

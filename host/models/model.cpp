@@ -8,6 +8,7 @@
 #include "f_kub2.hpp"
 #include "f_comb_minimax_pp.hpp"
 #include "f_kv.hpp"
+#include "fast_pow.hpp"
 #include "phong.hpp"
 #include "schlick.hpp"
 #include "spherical_gaussian.hpp"
@@ -63,7 +64,8 @@ ModelInstance::ModelInstance(Model model, double n, CoeffSource source, std::opt
     case Model::phong:
     case Model::schlick:
     case Model::spherical_gaussian:
-    case Model::f_kv: break;  // closed forms of (c, n): nothing to compute
+    case Model::f_kv:
+    case Model::fast_pow: break;  // closed forms of (c, n): nothing to compute
     case Model::f_kub: {
       const auto k = f_kub_coefficients(n, source);
       params_ = k;
@@ -106,6 +108,7 @@ double ModelInstance::operator()(double c) const {
     case Model::f_kub2: return f_kub2(c, std::get<CubicCoefficients>(params_));
     case Model::f_comb: return f_comb(c, std::get<FcombParameters>(params_));
     case Model::f_comb_minimax: return minimax_fcomb(c, std::get<MinimaxFcomb>(params_));
+    case Model::fast_pow: return fast_pow(c, n_);
   }
   return 0.0;  // unreachable: -Werror=switch keeps every Model above
 }

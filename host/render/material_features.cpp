@@ -24,6 +24,7 @@ bool has_per_pixel_shininess(const ShadingModel& model) {
     case Model::schlick:
     case Model::spherical_gaussian:
     case Model::f_kv:
+    case Model::fast_pow:
     case Model::f_comb_minimax: return true;
     default: return false;
   }

@@ -7,6 +7,7 @@
 #include "fcomb/specular.glsl"
 #include "f_comb_forms.glsl"
 #include "schlick_forms.glsl"
+#include "fast_pow_forms.glsl"
 
 #define FCOMB_BENCH_EMPTY 100
 #define FCOMB_BENCH_F_COMB_BRANCH 101
@@ -26,6 +27,8 @@
 #define FCOMB_BENCH_F_COMB_CQ_BOTH 125    // c q(u) with both quotients evaluated, the result selected
 #define FCOMB_BENCH_F_COMB_MINIMAX_SELECT 127  // the two-cubic select over the whole block: before issue 14
 #define FCOMB_BENCH_F_COMB_MINIMAX_BOTH 126  // the minimax F_COMB's two polynomials evaluated, the value selected
+#define FCOMB_BENCH_FAST_POW_BUILTIN_EXP2 128  // a probe: the fast pow's log2, the builtin exp2
+#define FCOMB_BENCH_FAST_POW_BUILTIN_LOG2 129  // a probe: the builtin log2, the fast pow's exp2
 #define FCOMB_BENCH_F_PIECES 110          // fcomb_f_pieces on the block copied once per invocation (selects)
 #define FCOMB_BENCH_F_PIECES_INDEXED 111  // fcomb_f_pieces_at with coeff[i] loaded from the buffer (computed index)
 
@@ -42,6 +45,8 @@ float fcomb_bench_model(int model, float c, FcombLobe lobe) {
   switch (model) {
     case FCOMB_MODEL_COOK_TORRANCE: return fcomb_bench_brdf(model, c, lobe);
     case FCOMB_MODEL_LOW_ABC: return fcomb_bench_brdf(model, c, lobe);
+    case FCOMB_BENCH_FAST_POW_BUILTIN_EXP2: return fcomb_fast_pow_builtin_exp2(c, lobe.shape.x);
+    case FCOMB_BENCH_FAST_POW_BUILTIN_LOG2: return fcomb_fast_pow_builtin_log2(c, lobe.shape.x);
     case FCOMB_BENCH_EMPTY: return c;  // keeps the loop's dependency chain, costs nothing else
     case FCOMB_BENCH_F_COMB_BRANCH: return fcomb_f_comb_branch(c, lobe);
     case FCOMB_BENCH_F_COMB_BOTH: return fcomb_f_comb_both(c, lobe);

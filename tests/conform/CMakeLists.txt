@@ -2,6 +2,8 @@
 fcomb_add_spirv(fcomb_conform_test_shaders FCOMB_CONFORM_TEST_SPV
   shaders/broken_no_cosine_clamp.comp
   shaders/broken_f_comb_two_cubic.comp
+  shaders/broken_fast_pow_split_at_one.comp
+  shaders/broken_fast_pow_no_exp2_floor.comp
   shaders/broken_no_result_clamp.comp
   shaders/broken_skips_writes.comp
   shaders/broken_pieces_off_by_one.comp

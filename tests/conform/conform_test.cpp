@@ -36,7 +36,7 @@ class Conform : public test::LavapipeTest {
 // The full default grid, every variant: what `fcomb conform` runs.
 TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
   const ConformReport r = run_conformance(*device_, ConformOptions{});
-  ASSERT_EQ(r.results.size(), 20u);  // 9 models + 2 in-shader (fits, minimax per pixel) + 2 f_pieces + 2 BRDFs + 5 fp16
+  ASSERT_EQ(r.results.size(), 21u);  // 10 models + 2 in-shader (fits, minimax per pixel) + 2 f_pieces + 2 BRDFs + 5 fp16
   for (const auto& v : r.results) {
     EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
     EXPECT_EQ(v.checked, v.inputs * r.shininess) << v.variant.name;
@@ -131,6 +131,21 @@ TEST_F(Conform, FailsOnTheTwoCubicSelectOverTheQuotientBlock) {
   const ConformReport r = run_conformance(*device_, o);
   EXPECT_FALSE(r.passed());
   EXPECT_GT(r.results.at(0).failures, r.results.at(0).checked / 4);
+}
+
+// The fast pow passes with its derived tolerance, and two plausible wrong kernels fail: the mantissa split at 1
+// (the log2 cubic used outside its fit) and exp2 without its floor at -127 (exponents shifted out of range).
+TEST_F(Conform, FastPowPassesAndWrongKernelsFail) {
+  ConformOptions o = small({"fast_pow"});
+  const ConformReport good = run_conformance(*device_, o);
+  ASSERT_EQ(good.results.size(), 1u);
+  EXPECT_TRUE(good.passed()) << good.results[0].failures << " failures, ratio " << good.results[0].max_tolerance_ratio;
+  for (const char* spv : {"broken_fast_pow_split_at_one.comp.spv", "broken_fast_pow_no_exp2_floor.comp.spv"}) {
+    o.spirv_override = kernel(spv);
+    const ConformReport r = run_conformance(*device_, o);
+    EXPECT_FALSE(r.passed()) << spv;
+    EXPECT_GT(r.results.at(0).failures, 0u) << spv;
+  }
 }
 
 TEST_F(Conform, FailsOnAMissingResultClamp) {

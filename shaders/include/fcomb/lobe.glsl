@@ -21,6 +21,8 @@
 #define FCOMB_MODEL_F_COMB_MINIMAX 9
 // The minimax F_COMB with its block computed in the shader from a per-pixel n (fcomb_f_comb_minimax_from_n).
 #define FCOMB_MODEL_F_COMB_MINIMAX_PP 10
+// c^n by exp2(n log2 c) with two pinned minimax cubics and bit operations (fast_pow.glsl; fcomb's own).
+#define FCOMB_MODEL_FAST_POW 11
 
 // One material's lobe, computed on the host (fcomb::gpu::LobeParams mirrors it; std140 and std430 alike):
 //   cubic = (b0, b1, b2, b3): the cubic in its stable form p(u) = b0 + u (b1 + u (b2 + u b3)) (F_KUB, F_KUB2,

@@ -11,6 +11,7 @@
 #include "f_kub.glsl"
 #include "f_kub2.glsl"
 #include "f_kv.glsl"
+#include "fast_pow.glsl"
 #include "paper_fits.glsl"
 #include "phong.glsl"
 #include "schlick.glsl"
@@ -31,6 +32,7 @@ float fcomb_specular(int model, float c, FcombLobe lobe) {
     case FCOMB_MODEL_F_COMB_FIT: return fcomb_f_comb_fit(c, n);
     case FCOMB_MODEL_F_COMB_MINIMAX: return fcomb_f_comb_minimax(c, lobe);
     case FCOMB_MODEL_F_COMB_MINIMAX_PP: return fcomb_f_comb_minimax_pp(c, n);
+    case FCOMB_MODEL_FAST_POW: return fcomb_fast_pow(c, n);
   }
   return 0.0;
 }

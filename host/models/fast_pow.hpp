@@ -1,0 +1,50 @@
+// fcomb's fast pow: c^n as exp2(n log2 c) with both functions replaced by pinned minimax cubics (issue 14 item 5),
+// the double-precision formula of fcomb_fast_pow (shaders/include/fcomb/fast_pow.glsl): the same split of c into
+// exponent and mantissa, the same cubics (fast_pow_constants.hpp, float32 values), the same floor at 2^-127.
+// On the GPU the split and the exponent add are bit operations; here frexp and ldexp do them exactly.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "fast_pow_constants.hpp"
+#include "lobe_variable.hpp"
+
+namespace fcomb {
+
+// float(sqrt(1/2)) = 0x3F3504F3: the mantissa's split point, as the shader has it.
+inline constexpr double kFastPowSplit = 0x1.6a09e6p-1;
+// Max |fast_pow(c, n) - c^n| over n in [1, 10000] at float c (tests/fast_pow_test.cpp), and the a-priori
+// bound it sits under: the log2 fit's relative error / e + the exp2 fit's relative error (fast_pow.glsl).
+inline constexpr double kFastPowMaxError = 2.2e-4;
+inline constexpr double kFastPowBound = 4.87e-4 / 2.718281828459045 + 1.04e-4;
+
+// log2 c = e + x p(x), c = 2^e (1 + x), 1 + x in [split, 2 split).
+inline double fast_pow_log2(double c) {
+  using namespace fast_pow_constants;
+  int e = 0;
+  double m = std::frexp(c, &e);  // c = m 2^e, m in [0.5, 1): below the split, move m into [1, 2 split)
+  if (m < kFastPowSplit) {
+    m *= 2.0;
+    e -= 1;
+  }
+  const double x = m - 1.0;
+  return e + x * (kLog2P[0] + x * (kLog2P[1] + x * (kLog2P[2] + x * kLog2P[3])));
+}
+
+// 2^y = 2^i q(f) for y <= 0, y floored at -127 (the shader's exponent bits reach 0 there).
+inline double fast_pow_exp2(double y) {
+  using namespace fast_pow_constants;
+  y = std::max(y, -127.0);
+  const double i = std::floor(y), f = y - i;
+  return std::ldexp(1.0 + f * (kExp2Q[0] + f * (kExp2Q[1] + f * kExp2Q[2])), static_cast<int>(i));
+}
+
+// Domain: any c (clamped), n >= 1. 0 at c = 0 (the shader's 2^-127 q(0) is 0; here log2 0 would be -inf).
+inline double fast_pow(double c, double n) {
+  c = clamp_cosine(c);
+  if (c == 0.0) return 0.0;
+  return fast_pow_exp2(n * fast_pow_log2(c));
+}
+
+}  // namespace fcomb
