@@ -201,13 +201,15 @@ def speed(data):
         return f"{min(values):.2f}–{max(values):.2f}" if len(values) == len(runs) else ""
 
     out = [f"| model | compute time / pow | range over {len(runs)} runs | same, shuffled inputs | "
-           "full-screen pass / pow | max abs error, n in [32, 100) |",
-           "|---|---|---|---|---|---|"]
+           "full-screen pass / pow | Teapot render / pow | Teapot, net of its no-specular floor | "
+           "max abs error, n in [32, 100) |",
+           "|---|---|---|---|---|---|---|---|"]
     for m in report["models"]:
         band = next((b for b in m.get("bands") or [] if b["band"] == "[32, 100)"), None)
         error = sci(band["max_abs"]) if band else "—"
         out.append(f"| {label.get(m['name'], m['name'])} | {ratio(m.get('ratio_to_pow'))} | {spread(m['name'])} | "
                    f"{ratio(m.get('ratio_to_pow_divergent'))} | {ratio(m.get('fragment_fullscreen_ratio_to_pow'))} | "
+                   f"{ratio(m.get('fragment_teapot_ratio_to_pow'))} | {ratio(m.get('fragment_teapot_net'))} | "
                    f"{error} |")
     return out
 

@@ -29,18 +29,21 @@ PROG = "report"
 # host/models/catalogue.hpp): each benchmark kernel's label, the function whose error a formulation shares, and
 # which kernels are physically based BRDFs (benchmarked beside the lobes but not approximations of cos^n: no
 # conformance error, a cost row of their own).
+NET_FLOOR_LIMIT = 0.95  # the no-specular floor's p75 / pow below which net fragment ratios are reported
 SAME_FUNCTION: dict = {}
 LABEL: dict = {}
 PHYSICALLY_BASED: tuple = ()
+BLOCK_IN_SHADER: tuple = ()  # rows whose compute cost is the lobe alone (block from a uniform n): off the fronts
 
 
 def read_catalogue(path: str) -> None:
-    global SAME_FUNCTION, LABEL, PHYSICALLY_BASED
+    global SAME_FUNCTION, LABEL, PHYSICALLY_BASED, BLOCK_IN_SHADER
     rows = load(path)
     try:
         LABEL = {r["name"]: r["label"] for r in rows}
         SAME_FUNCTION = {r["name"]: r["same_function_as"] for r in rows if r["same_function_as"]}
         PHYSICALLY_BASED = tuple(r["name"] for r in rows if r["physically_based"])
+        BLOCK_IN_SHADER = tuple(r["name"] for r in rows if r.get("block_in_shader"))
     except (TypeError, KeyError) as e:
         raise InputError(f"{path}: not fcomb's catalogue ({e})")
 
@@ -91,6 +94,15 @@ def join(conform, bench):
     divergent = throughput.get("divergent", {"kernels": []})
     div_ratio = {k["name"]: k["ratio_to_pow"]["median"] for k in divergent["kernels"]}
     fragment = {(k["scene"], k["name"]): k for k in bench.get("fragment", [])}
+
+    def net(scene, name):
+        # (time - floor) / (pow - floor) means something only where the floor is clearly below pow: where the
+        # no-specular pass's upper quartile reaches 0.95 of pow, the difference is within the run's noise.
+        floor = fragment.get((scene, "no_specular"), {}).get("ratio_to_pow", {})
+        if floor.get("p75", 1.0) >= NET_FLOOR_LIMIT:
+            return None
+        return fragment.get((scene, name), {}).get("net_ratio_to_pow", {}).get("median")
+
     rows = []
     for k in throughput["coherent"]["kernels"]:
         name = k["name"]
@@ -107,6 +119,8 @@ def join(conform, bench):
             "ratio_to_pow_divergent": div_ratio.get(name),
             "fragment_fullscreen_ratio_to_pow": fragment.get(("fullscreen", name), {}).get("ratio_to_pow", {}).get("median"),
             "fragment_teapot_ratio_to_pow": fragment.get(("teapot", name), {}).get("ratio_to_pow", {}).get("median"),
+            "fragment_fullscreen_net": net("fullscreen", name),
+            "fragment_teapot_net": net("teapot", name),
             "evaluations_per_second": k["evaluations_per_second"],
             "conformance": "pass" if err.get("passed") else "FAIL",
             "max_abs_vs_formula": err.get("max_abs_vs_reference"),
@@ -141,6 +155,8 @@ def plot_pareto(rows, band, path):
     # Formulations of one function share its error: plot only the fastest of them (the table lists all).
     best = {}
     for r in rows:
+        if r["name"] in BLOCK_IN_SHADER:
+            continue  # their compute row times the lobe without the block it needs per pixel
         key = SAME_FUNCTION.get(r["name"], r["name"])
         if key not in best or r["ratio_to_pow"] < best[key]["ratio_to_pow"]:
             best[key] = r
@@ -193,6 +209,17 @@ def plot_scaling(points, xkey, xlabel, title, path):
     plt.close(fig)
 
 
+def floor_sentence(bench):
+    """The no-specular floor of each fragment scene as a share of pow's time, from bench.json's fragment rows."""
+    parts = []
+    for k in bench.get("fragment", []):
+        if k.get("name") == "no_specular":
+            r = k.get("ratio_to_pow", {})
+            parts.append(f"{r.get('median', float('nan')):.2f}x pow's time in the {k.get('scene')} scene "
+                         f"(IQR {r.get('p25', float('nan')):.2f}-{r.get('p75', float('nan')):.2f})")
+    return ("; ".join(parts) + ".") if parts else "not in this bench.json (an older run)."
+
+
 def markdown(rows, fronts, conform, bench, analyze):
     t = bench["throughput"][0]
     lines = [
@@ -212,26 +239,34 @@ def markdown(rows, fronts, conform, bench, analyze):
         "- *coherent*: neighbouring invocations get neighbouring u (like pixels); *divergent*: the same inputs shuffled.",
         "- Fragment cost: the project's renderer, one sample per pixel, GPU time by timestamp queries around the render "
         "pass, models interleaved per repetition: a full-screen pass (the camera inside a sphere's silhouette, so every "
-        "pixel is shaded once, like a G-buffer lighting pass) and the Teapot.",
+        "pixel is shaded once, like a G-buffer lighting pass) and the Teapot. Each scene is also drawn with no specular "
+        "lobe at all (the same pipelines with a model id the shader does not know, so the lobe and the half vector "
+        "compile away): that floor is "
+        + floor_sentence(bench) + " The *net* columns are (time - floor) / (pow - floor), per repetition: the lobe's "
+        f"cost in the frame against pow's; n/a where the floor's upper quartile reaches {NET_FLOOR_LIMIT} of pow's "
+        "time (the lobe's share is then within the run's noise).",
         "- Error: from `fcomb conform`, on the values the GPU returned, against exact cos^n in double; max abs, max "
         "relative in the epicenter (gamma <= connect(n)), RMS over the conformance grid's lobe samples.",
         "",
         "## Headline (coherent inputs, n = 80 for cost; error over n in [32, 100))",
         "",
-        "| model | compute time / pow | full-screen pass / pow | Teapot render / pow | max abs error | "
+        "| model | compute time / pow | full-screen pass / pow | net | Teapot render / pow | net | max abs error | "
         "epicenter max rel | conformance |",
-        "|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         b = band_error(r, "[32, 100)")
         lines.append(f"| {LABEL.get(r['name'], r['name'])} | {r['ratio_to_pow']:.3f} | "
-                     f"{fmt(r['fragment_fullscreen_ratio_to_pow'])} | {fmt(r['fragment_teapot_ratio_to_pow'])} | "
+                     f"{fmt(r['fragment_fullscreen_ratio_to_pow'])} | {fmt(r['fragment_fullscreen_net'], '{:.2f}')} | "
+                     f"{fmt(r['fragment_teapot_ratio_to_pow'])} | {fmt(r['fragment_teapot_net'], '{:.2f}')} | "
                      f"{fmt(b and b['max_abs'], '{:.3g}')} | {fmt(b and 100 * b['max_rel_epicenter'], '{:.2f} %')} | "
                      f"{r['conformance']} |")
     lines += ["", "## Cost against error per n band", ""]
     for band in band_names(rows):
         lines += [f"### n in {band}", "", f"![Pareto plot](pareto_{band_file(band)}.png)", "",
-                  "Pareto front: " + ", ".join(LABEL.get(n, n) for n in fronts[band]), "",
+                  "Pareto front: " + ", ".join(LABEL.get(n, n) for n in fronts[band])
+                  + " (rows with the block computed in the shader are off the plot: their compute cost is the lobe "
+                  "alone; the per-pixel table in `data/bench.log` has block and lobe)", "",
                   "| model | time / pow (coherent) | IQR | divergent | max abs | epicenter max rel | RMS |",
                   "|---|---|---|---|---|---|---|"]
         for r in rows:

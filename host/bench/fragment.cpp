@@ -13,6 +13,19 @@
 #include "render/shading_plan.hpp"
 
 namespace fcomb::bench {
+namespace {
+
+// The FCOMB_BENCH_EMPTY id (shaders/bench/bench_models.glsl): not a library model, so fcomb_specular gives 0.
+constexpr int kNoLobeId = 100;
+
+render::ShadingPlan without_lobe(render::ShadingPlan plan) {
+  for (auto& s : plan.sets) s.model.glsl_id = kNoLobeId;
+  for (auto& m : plan.pipelines) m.glsl_id = kNoLobeId;
+  for (auto& v : plan.variants) v.model.glsl_id = kNoLobeId;
+  return plan;
+}
+
+}  // namespace
 
 bool fragment_available() { return true; }
 
@@ -52,23 +65,31 @@ std::vector<FragmentResult> measure_fragment(const vk::Device& device, const Fra
     plans.push_back(render::plan_shading(scene, so));
     renderer.render(frame.settings, plans.back());  // builds the pipeline outside the timed loop
   }
-  std::vector<std::vector<double>> ms(o.models.size());
+  std::vector<std::string> names = o.models;
+  names.push_back(kNoSpecular);
+  plans.push_back(without_lobe(plans[pow_i]));
+  renderer.render(frame.settings, plans.back());
+  const std::size_t floor_i = plans.size() - 1;
+  std::vector<std::vector<double>> ms(plans.size());
   for (uint32_t rep = 0; rep < o.warmup + o.repetitions; ++rep) {
     if (o.progress)
       o.progress(
           fmt::format("{} {}x{}, repetition {}/{}", fs.name, o.width, o.height, rep + 1, o.warmup + o.repetitions));
-    for (std::size_t k = 0; k < o.models.size(); ++k) {
-      const std::size_t m = (k + rep) % o.models.size();  // rotate the order
+    for (std::size_t k = 0; k < plans.size(); ++k) {
+      const std::size_t m = (k + rep) % plans.size();  // rotate the order
       const double gpu = renderer.render(frame.settings, plans[m]).timings.gpu_ms;
       if (gpu < 0) throw std::invalid_argument("fragment bench: the device has no timestamps on its queue");
       if (rep >= o.warmup) ms[m].push_back(gpu);
     }
   }
   std::vector<FragmentResult> out;
-  for (std::size_t m = 0; m < o.models.size(); ++m) {
-    std::vector<double> ratio;
-    for (std::size_t r = 0; r < ms[m].size(); ++r) ratio.push_back(ms[m][r] / ms[pow_i][r]);
-    out.push_back({fs.name, o.models[m], o.width, o.height, summarize(ms[m]), summarize(ratio)});
+  for (std::size_t m = 0; m < plans.size(); ++m) {
+    std::vector<double> ratio, net;
+    for (std::size_t r = 0; r < ms[m].size(); ++r) {
+      ratio.push_back(ms[m][r] / ms[pow_i][r]);
+      net.push_back((ms[m][r] - ms[floor_i][r]) / (ms[pow_i][r] - ms[floor_i][r]));
+    }
+    out.push_back({fs.name, names[m], o.width, o.height, summarize(ms[m]), summarize(ratio), summarize(net)});
   }
   return out;
 }

@@ -19,7 +19,7 @@ struct FragmentScene {
 };
 
 struct FragmentOptions {
-  std::vector<std::string> models;  // shading-model names; must include blinn_phong
+  std::vector<std::string> models;  // shading-model names; must include blinn_phong (the floor is always added)
   double shininess = 80.0;
   uint32_t width = 1024, height = 1024;
   uint32_t repetitions = 9, warmup = 2;
@@ -32,7 +32,14 @@ struct FragmentResult {
   uint32_t width = 0, height = 0;
   Stats gpu_ms;
   Stats ratio_to_pow;
+  // (time - floor) / (pow - floor) per repetition, the floor being the same pass with no specular lobe (the
+  // "no_specular" row, kNoSpecular): the lobe's own cost against pow's, net of everything else in the frame.
+  Stats net_ratio_to_pow;
 };
+
+// The floor's row name: the pow plan with every pipeline's model id set to one fcomb_specular does not know (it
+// returns 0 for those), so the compiler drops the lobe and the half vector and keeps the rest of the pass.
+inline constexpr const char* kNoSpecular = "no_specular";
 
 // False in an executable built without the renderer (fcomb-core, fragment_unavailable.cpp): run_plan then skips
 // the fragment sections and says so, and measure_fragment must not be called.

@@ -14,11 +14,12 @@ namespace {
 struct Formulation {
   std::string_view name, of, label, note;
   int model_id;
+  bool probe = false;  // not the row's function (part of it put back to a builtin): no error of its own is claimed
 };
 // clang-format off
 constexpr Formulation kFormulations[] = {
-    {"fast_pow_builtin_exp2", "fast_pow", "fast pow (builtin exp2, probe)", "a probe: the fitted log2, the builtin exp2 (not fast_pow's error)", 128},
-    {"fast_pow_builtin_log2", "fast_pow", "fast pow (builtin log2, probe)", "a probe: the builtin log2, the fitted exp2 (not fast_pow's error)", 129},
+    {"fast_pow_builtin_exp2", "fast_pow", "fast pow (builtin exp2, probe)", "a probe: the fitted log2, the builtin exp2 (not fast_pow's error)", 128, true},
+    {"fast_pow_builtin_log2", "fast_pow", "fast pow (builtin log2, probe)", "a probe: the builtin log2, the fitted exp2 (not fast_pow's error)", 129, true},
     {"f_comb_branch", "f_comb", "F_COMB (branch)",           "if epicenter F_KV else F_KUB2 (the paper's form)",  101},
     {"f_comb_both",   "f_comb", "F_COMB (both sides)",       "both sides evaluated (F_KV in c), result selected", 102},
     {"f_comb_both_u", "f_comb", "F_COMB (both sides, u)",    "both sides evaluated in u, result selected",        103},
@@ -49,6 +50,7 @@ Kernel kernel_of(const CatalogueEntry& e, bool fp16) {
   k.note = fp16 ? "float16" : e.note;
   k.pieces = e.is_pieces();
   k.brdf = e.is_brdf();
+  k.block_in_shader = e.evaluator == Evaluator::lobe_fit_in_shader;
   k.label = std::string(e.label) + (fp16 ? " fp16" : "");
   return k;
 }
@@ -71,7 +73,7 @@ std::vector<Kernel> all_kernels(bool with_fp16) {
       alt.model_id = f.model_id;
       alt.note = f.note;
       alt.label = f.label;
-      alt.same_function_as = std::string(e.name);
+      if (!f.probe) alt.same_function_as = std::string(e.name);
       k.push_back(std::move(alt));
     }
   }

@@ -21,6 +21,9 @@ struct Kernel {
   bool brdf = false;             // Cook-Torrance / Löw ABC: a BRDF of four cosines (brdf_bench_block), not a lobe of c
   std::string label;             // for tables and plots (the catalogue's, "fp16" appended)
   std::string same_function_as;  // a formulation of that row's function: its error is that row's
+  // The block is computed in the shader from n (Evaluator::lobe_fit_in_shader): with the material's uniform n in
+  // the throughput kernel LLVM computes it once, so that row times the lobe alone (the per-pixel table has both).
+  bool block_in_shader = false;
 };
 
 // The factors that make the BRDF kernels' N.L, N.V, V.H from c (shaders/bench/bench_models.glsl): N.H = c,

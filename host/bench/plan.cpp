@@ -71,11 +71,12 @@ BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const Benc
     done(BenchSection::throughput);
   }
   // Per-pixel cost (issue 13): the block from n once per pixel, the lobe once per light, against pow with the
-  // same number of lights in the same run; per-material F_COMB and minimax beside them.
+  // same number of lights in the same run; per-material F_COMB and minimax beside them, and the fast pow, which
+  // takes n per pixel as pow does.
   for (uint32_t lights : {1u, 4u}) {
     ThroughputOptions t;
     for (const char* name :
-         {"empty", "blinn_phong", "f_comb", "f_comb_minimax", "f_comb_minimax_pp", "f_comb_minimax_pp_both"}) {
+         {"empty", "blinn_phong", "fast_pow", "f_comb", "f_comb_minimax", "f_comb_minimax_pp", "f_comb_minimax_pp_both"}) {
       t.kernels.push_back(*find_kernel(name));
     }
     t.shininess = o.shininess;
@@ -107,9 +108,11 @@ BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const Benc
   }
   if (o.fragment && !fragment_available()) progress("fragment measurements skipped: this build has no renderer");
   if (o.fragment && fragment_available()) {
-    // Fragment cost: a full-screen shading pass (inside a sphere's silhouette) and the Teapot, 1 sample per pixel.
-    const std::vector<std::string> models{"blinn_phong", "schlick", "spherical_gaussian", "f_kv",          "f_kub",
-                                          "f_kub2",      "f_comb",  "f_comb_fit",         "f_comb_minimax"};
+    // Fragment cost: a full-screen shading pass (inside a sphere's silhouette) and the Teapot, 1 sample per pixel,
+    // each with its no-specular floor (measure_fragment adds it).
+    const std::vector<std::string> models{"blinn_phong", "fast_pow", "schlick",    "spherical_gaussian",
+                                          "f_kv",        "f_kub",    "f_kub2",     "f_comb",
+                                          "f_comb_fit",  "f_comb_minimax"};
     const uint32_t size = o.quick ? 128 : 1024;
     for (const FragmentScene& scene : {FragmentScene{"fullscreen", fs::path(o.assets) / "sphere.gltf", true},
                                        FragmentScene{"teapot", fs::path(o.assets) / "teapot.gltf", false}}) {

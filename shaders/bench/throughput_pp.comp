@@ -3,8 +3,9 @@
 // ITERATIONS / 4 iterations of four independent pixels; each pixel has its own n (drifting by a runtime step, so
 // nothing is hoisted out of the loop), computes its block from n once (the per-pixel models; per-material models
 // read the host's block, as an engine's uniform), then evaluates LIGHTS lobes at LIGHTS different cosines.
-// pow takes n per pixel for free. Ratios are taken against pow with the same LIGHTS in the same run.
+// pow and the fast pow take n per pixel for free. Ratios are taken against pow with the same LIGHTS in the same run.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 #include "bench_models.glsl"
 #include "keep_vector.glsl"
 
@@ -53,7 +54,10 @@ void main() {
   vec4 c = cosines[i] - params.step * vec4(0.0, 0.25, 0.5, 0.75);
   vec4 n = material.shape.x * (vec4(1.0) + params.n_step * vec4(0.0, 0.25, 0.5, 0.75));
   vec4 acc = vec4(0.0);
-  for (int k = 0; k < ITERATIONS / 4; ++k) {
+  // Kept a loop, on purpose (throughput.comp unrolls): a fragment shader has one pixel per lane, and unrolled, the
+  // 64 pixels' blocks would all be live at once, a register pressure no fragment shader has (measured: the
+  // per-pixel minimax at 1.62x pow with 1 light unrolled, 1.13x as a loop, per-material F_COMB 0.71x and 0.78x).
+  [[dont_unroll]] for (int k = 0; k < ITERATIONS / 4; ++k) {
     acc.x += shade(c, pixel_lobe(n.x, material), 0);
     acc.y += shade(c, pixel_lobe(n.y, material), 1);
     acc.z += shade(c, pixel_lobe(n.z, material), 2);
