@@ -45,13 +45,18 @@ set_tests_properties(device_check PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" 
 add_test(NAME lavapipe_costs_doc COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/formulations_table.py
          ${PROJECT_SOURCE_DIR}/report/data/bench_formulations.json ${PROJECT_SOURCE_DIR}/docs/lavapipe-costs.md --check)
 
+# docs/engine-integration.md's per-pixel cost table is what the committed per-pixel benchmark file gives.
+add_test(NAME engine_integration_doc COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/formulations_table.py
+         ${PROJECT_SOURCE_DIR}/report/data/bench_per_pixel.json ${PROJECT_SOURCE_DIR}/docs/engine-integration.md
+         --block per-pixel --check)
+
 # The benchmark's kernels stay 8 lanes wide on lavapipe: no arithmetic moved into llvmpipe's per-lane store loop
 # (shaders/bench/keep_vector.glsl). Read from the JIT code in Mesa's disk cache (tools/lavapipe_jit.py); skipped
 # where the device is not llvmpipe or the cache format is another Mesa's. It fails on the kernels without the
 # barrier (319 scalar float ops in schlick_u_form; docs/lavapipe-costs.md), and where a kernel's instruction counts
 # moved more than 10 % from the committed summary made by the same driver.
 add_test(NAME bench_kernels_vector COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/lavapipe_jit.py check
-         $<TARGET_FILE:fcomb-core> --kernel schlick_u_form --kernel f_comb --kernel f_comb_minimax_pp --max-scalar 0
+         $<TARGET_FILE:fcomb-core> --kernel schlick_u_form --kernel f_comb --kernel f_comb_minimax_pp --kernel fast_pow --max-scalar 0
          --against ${PROJECT_SOURCE_DIR}/report/data/lavapipe_jit.json)
 set_tests_properties(bench_kernels_vector PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan
                      SKIP_RETURN_CODE 77 TIMEOUT 300)
