@@ -34,8 +34,13 @@ double dense_max_abs(Model model, double n) {
 
 TEST(ErrorBudget, PicksTheCheapestModelWithinTheBudget) {
   const auto costs = default_model_costs();
-  // 0.3 admits F_KV (0.28 max abs, the cheapest); 1e-6 admits only exact pow.
-  EXPECT_EQ(cheapest_within_budget(0.3, 80.0, costs).model, Model::f_kv);
+  // 0.3 admits Schlick (0.20 max abs) and F_KV (0.28), the two cheapest models: whichever the benchmark file says
+  // is cheaper; 1e-6 admits only exact pow.
+  auto cost_of = [&](Model m) {
+    return std::find_if(costs.begin(), costs.end(), [&](const ModelCost& mc) { return mc.model == m; })->cost;
+  };
+  const Model cheapest = cost_of(Model::schlick) < cost_of(Model::f_kv) ? Model::schlick : Model::f_kv;
+  EXPECT_EQ(cheapest_within_budget(0.3, 80.0, costs).model, cheapest);
   EXPECT_EQ(cheapest_within_budget(1e-6, 80.0, costs).model, Model::blinn_phong);
   for (double n : {1.0, 5.0, 36.0, 80.0, 256.0, 1000.0, 10000.0}) {
     std::map<Model, double> dense;

@@ -10,8 +10,9 @@ python3 -c "
 import json
 j = json.load(open('$tmp/a.json'))
 s = json.dumps(j['shading'])
-assert 'f_kv' in s and 'blinn_phong' not in s, s
-" && pass || fail "0.3 at n = 80 should pick only f_kv"
+# 0.3 admits Schlick (0.20) and F_KV (0.28), the cheapest two (which of them is cheaper is the benchmark's call)
+assert ('f_kv' in s or 'schlick' in s) and 'blinn_phong' not in s, s
+" && pass || fail "0.3 at n = 80 should pick Schlick or F_KV only"
 "$fcomb" render "$scene" --out "$tmp/b.png" --width 96 --height 64 --max-error 1e-6 --shininess 80 --json "$tmp/b.json" \
   2>/dev/null && python3 -c "
 import json; s = json.dumps(json.load(open('$tmp/b.json'))['shading']); assert 'blinn_phong' in s, s

@@ -20,6 +20,9 @@ struct Formulation {
 constexpr Formulation kFormulations[] = {
     {"fast_pow_builtin_exp2", "fast_pow", "fast pow (builtin exp2, probe)", "a probe: the fitted log2, the builtin exp2 (not fast_pow's error)", 128, true},
     {"fast_pow_builtin_log2", "fast_pow", "fast pow (builtin log2, probe)", "a probe: the builtin log2, the fitted exp2 (not fast_pow's error)", 129, true},
+    {"f_kub_t",       "f_kub",  "F_KUB (t, n folded)",       "b0 + t (n b1 + t (n^2 b2 + t n^3 b3)), cut at u_tail / n", 130},
+    {"f_kv_folded",   "f_kv",   "F_KV (0.786 n folded)",     "c (1 - k (1 - c)), k = 0.786 n per material",       131},
+    {"spherical_gaussian_exp2", "spherical_gaussian", "sph. Gaussian (exp2)", "exp2(m (1 - c)), m = -n log2(e) per material", 132},
     {"f_comb_branch", "f_comb", "F_COMB (branch)",           "if epicenter F_KV else F_KUB2 (the paper's form)",  101},
     {"f_comb_both",   "f_comb", "F_COMB (both sides)",       "both sides evaluated (F_KV in c), result selected", 102},
     {"f_comb_both_u", "f_comb", "F_COMB (both sides, u)",    "both sides evaluated in u, result selected",        103},
@@ -34,6 +37,7 @@ constexpr Formulation kFormulations[] = {
     {"f_comb_t",      "f_comb", "F_COMB (t clamped)",        "u = n max(1 - c, 0): the clamp on t, before the multiply", 123},
     {"f_comb_select", "f_comb", "F_COMB (two-cubic select)", "two-cubic coefficient select, one Horner: the library's form before issue 14", 124},
     {"f_comb_cq_both", "f_comb", "F_COMB (c q(u), both)",    "c q(u), both quotients evaluated, the product selected", 125},
+    {"f_comb_t_folded", "f_comb", "F_COMB (t, n folded)",  "c q in t: (1, -0.786 n, 0) or (q0, n q1, n^2 q2), cuts at u / n", 133},
     {"f_comb_minimax_both", "f_comb_minimax", "F_COMB minimax (both sides)", "both polynomials evaluated, the value selected", 126},
     {"f_comb_minimax_select", "f_comb_minimax", "F_COMB minimax (two-cubic select)", "two-cubic select over the whole block: the library's form before issue 14", 127},
     {"f_comb_minimax_pp_both", "f_comb_minimax_pp", "F_COMB minimax per pixel (both)", "both segments' Horners in 1/n, results selected", 104},
@@ -74,6 +78,7 @@ std::vector<Kernel> all_kernels(bool with_fp16) {
       alt.note = f.note;
       alt.label = f.label;
       if (!f.probe) alt.same_function_as = std::string(e.name);
+      alt.probe = f.probe;
       k.push_back(std::move(alt));
     }
   }

@@ -24,6 +24,9 @@ struct Kernel {
   // The block is computed in the shader from n (Evaluator::lobe_fit_in_shader): with the material's uniform n in
   // the throughput kernel LLVM computes it once, so that row times the lobe alone (the per-pixel table has both).
   bool block_in_shader = false;
+  // A probe: part of the row's function put back to a driver builtin (the fast pow's halves), so not the row's
+  // function; it computes c^n within the row's error bound, not to its rounding.
+  bool probe = false;
 };
 
 // The factors that make the BRDF kernels' N.L, N.V, V.H from c (shaders/bench/bench_models.glsl): N.H = c,

@@ -32,12 +32,14 @@ inline double fast_pow_log2(double c) {
   return e + x * (kLog2P[0] + x * (kLog2P[1] + x * (kLog2P[2] + x * kLog2P[3])));
 }
 
-// 2^y = 2^i q(f) for y <= 0, y floored at -127 (the shader's exponent bits reach 0 there).
+// 2^y = 2^i q(f) for y <= 0, y floored at -127. For i = -127 the shader's exponent bits are 0 and q's mantissa bits
+// read as the denormal (q - 1) 2^-126: 0 at f = 0. Mirrored here so the two agree bit for bit in that corner.
 inline double fast_pow_exp2(double y) {
   using namespace fast_pow_constants;
   y = std::max(y, -127.0);
   const double i = std::floor(y), f = y - i;
-  return std::ldexp(1.0 + f * (kExp2Q[0] + f * (kExp2Q[1] + f * kExp2Q[2])), static_cast<int>(i));
+  const double q = 1.0 + f * (kExp2Q[0] + f * (kExp2Q[1] + f * kExp2Q[2]));
+  return i <= -127.0 ? std::ldexp(q - 1.0, -126) : std::ldexp(q, static_cast<int>(i));
 }
 
 // Domain: any c (clamped), n >= 1. 0 at c = 0 (the shader's 2^-127 q(0) is 0; here log2 0 would be -inf).

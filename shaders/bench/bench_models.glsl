@@ -8,6 +8,7 @@
 #include "f_comb_forms.glsl"
 #include "schlick_forms.glsl"
 #include "fast_pow_forms.glsl"
+#include "lobe_forms.glsl"
 
 #define FCOMB_BENCH_EMPTY 100
 #define FCOMB_BENCH_F_COMB_BRANCH 101
@@ -29,6 +30,10 @@
 #define FCOMB_BENCH_F_COMB_MINIMAX_BOTH 126  // the minimax F_COMB's two polynomials evaluated, the value selected
 #define FCOMB_BENCH_FAST_POW_BUILTIN_EXP2 128  // a probe: the fast pow's log2, the builtin exp2
 #define FCOMB_BENCH_FAST_POW_BUILTIN_LOG2 129  // a probe: the builtin log2, the fast pow's exp2
+#define FCOMB_BENCH_F_KUB_T 130                // F_KUB in t with n folded into the coefficients (lobe_forms.glsl)
+#define FCOMB_BENCH_F_KV_FOLDED 131            // F_KV as c (1 - 0.786 n t), the product folded
+#define FCOMB_BENCH_SPHERICAL_GAUSSIAN_EXP2 132  // exp2(-n log2(e) t), the scale folded
+#define FCOMB_BENCH_F_COMB_T_FOLDED 133        // F_COMB's c q(u) in t, n folded into q's coefficients
 #define FCOMB_BENCH_F_PIECES 110          // fcomb_f_pieces on the block copied once per invocation (selects)
 #define FCOMB_BENCH_F_PIECES_INDEXED 111  // fcomb_f_pieces_at with coeff[i] loaded from the buffer (computed index)
 
@@ -47,6 +52,10 @@ float fcomb_bench_model(int model, float c, FcombLobe lobe) {
     case FCOMB_MODEL_LOW_ABC: return fcomb_bench_brdf(model, c, lobe);
     case FCOMB_BENCH_FAST_POW_BUILTIN_EXP2: return fcomb_fast_pow_builtin_exp2(c, lobe.shape.x);
     case FCOMB_BENCH_FAST_POW_BUILTIN_LOG2: return fcomb_fast_pow_builtin_log2(c, lobe.shape.x);
+    case FCOMB_BENCH_F_KUB_T: return fcomb_f_kub_t(c, lobe);
+    case FCOMB_BENCH_F_COMB_T_FOLDED: return fcomb_f_comb_t_folded(c, lobe);
+    case FCOMB_BENCH_F_KV_FOLDED: return fcomb_f_kv_folded(c, lobe.shape.x);
+    case FCOMB_BENCH_SPHERICAL_GAUSSIAN_EXP2: return fcomb_spherical_gaussian_exp2(c, lobe.shape.x);
     case FCOMB_BENCH_EMPTY: return c;  // keeps the loop's dependency chain, costs nothing else
     case FCOMB_BENCH_F_COMB_BRANCH: return fcomb_f_comb_branch(c, lobe);
     case FCOMB_BENCH_F_COMB_BOTH: return fcomb_f_comb_both(c, lobe);

@@ -58,7 +58,8 @@ TEST_F(BenchSmoke, ThroughputRunsAndComputesTheModels) {
     for (float c0 : cosines) {
       for (int chain = 0; chain < 4; ++chain) expected += ref(c0 - step * (0.25f * static_cast<float>(chain)));
     }
-    const double tol = k.kernel.fp16 ? 5e-3 : 1e-4;
+    // A probe is c^n within the fast pow's bound (kFastPowBound, 2.8e-4 absolute), not fast_pow to rounding.
+    const double tol = k.kernel.fp16 ? 5e-3 : k.kernel.probe ? 1e-3 : 1e-4;
     EXPECT_NEAR(k.checksum / expected, 1.0, tol) << k.kernel.name;
   }
   const std::string table = throughput_table(r);
