@@ -29,7 +29,8 @@ float clamp_cosine(float c) { return c > 0.0f ? std::fmin(c, 1.0f) : 0.0f; }
 float log2_f32(float c) {
   const int32_t bits = std::bit_cast<int32_t>(c);
   const int32_t e = (bits - 0x3F3504F3) >> 23;
-  const float x = std::bit_cast<float>(static_cast<int32_t>(bits - static_cast<int32_t>(static_cast<uint32_t>(e) << 23))) - 1.0f;
+  const float x =
+      std::bit_cast<float>(static_cast<int32_t>(bits - static_cast<int32_t>(static_cast<uint32_t>(e) << 23))) - 1.0f;
   const float p0 = static_cast<float>(k::kLog2P[0]), p1 = static_cast<float>(k::kLog2P[1]),
               p2 = static_cast<float>(k::kLog2P[2]), p3 = static_cast<float>(k::kLog2P[3]);
   const float p = p0 + x * (p1 + x * (p2 + x * p3));
@@ -91,8 +92,8 @@ TEST(FastPow, Float32KeepsTheTarget) {
   const auto cs = cosines();
   for (double n : shininesses()) {
     for (float c : cs) {
-      const double e = std::fabs(static_cast<double>(fast_pow_f32(c, static_cast<float>(n))) -
-                                 fast_pow(c, static_cast<float>(n)));
+      const double e =
+          std::fabs(static_cast<double>(fast_pow_f32(c, static_cast<float>(n))) - fast_pow(c, static_cast<float>(n)));
       worst = std::fmax(worst, e);
     }
   }

@@ -78,10 +78,11 @@ std::string fragment_table(const std::vector<FragmentResult>& rows) {
       "| scene | model | size | GPU time (ms, median) | IQR | time / pow (median [IQR]) | net of the no-specular floor "
       "/ pow (median [IQR]) |\n|---|---|---|---|---|---|---|\n";
   for (const auto& f : rows) {
-    s += fmt::format("| {} | {} | {}x{} | {:.3f} | {:.3f}-{:.3f} | {:.3f} [{:.3f}, {:.3f}] | {:.2f} [{:.2f}, {:.2f}] |\n",
-                     f.scene, f.model, f.width, f.height, f.gpu_ms.median, f.gpu_ms.p25, f.gpu_ms.p75,
-                     f.ratio_to_pow.median, f.ratio_to_pow.p25, f.ratio_to_pow.p75, f.net_ratio_to_pow.median,
-                     f.net_ratio_to_pow.p25, f.net_ratio_to_pow.p75);
+    s += fmt::format(
+        "| {} | {} | {}x{} | {:.3f} | {:.3f}-{:.3f} | {:.3f} [{:.3f}, {:.3f}] | {:.2f} [{:.2f}, {:.2f}] |\n", f.scene,
+        f.model, f.width, f.height, f.gpu_ms.median, f.gpu_ms.p25, f.gpu_ms.p75, f.ratio_to_pow.median,
+        f.ratio_to_pow.p25, f.ratio_to_pow.p75, f.net_ratio_to_pow.median, f.net_ratio_to_pow.p25,
+        f.net_ratio_to_pow.p75);
   }
   return s;
 }
@@ -138,10 +139,14 @@ nlohmann::json to_json(const BenchReport& r) {
   auto fragment_json = [](const FragmentResult& f) {
     nlohmann::json t = stats_json(f.gpu_ms);
     for (auto* v : {&t["median"], &t["p25"], &t["p75"], &t["min"], &t["max"]}) *v = v->get<double>() * 1e6;
-    return nlohmann::json{{"scene", f.scene},   {"name", f.model},
-                          {"kernel", f.model},  {"width", f.width},
-                          {"height", f.height}, {"pixels", static_cast<double>(f.width) * f.height},
-                          {"time_ns", t},       {"ratio_to_pow", stats_json(f.ratio_to_pow)},
+    return nlohmann::json{{"scene", f.scene},
+                          {"name", f.model},
+                          {"kernel", f.model},
+                          {"width", f.width},
+                          {"height", f.height},
+                          {"pixels", static_cast<double>(f.width) * f.height},
+                          {"time_ns", t},
+                          {"ratio_to_pow", stats_json(f.ratio_to_pow)},
                           {"net_ratio_to_pow", stats_json(f.net_ratio_to_pow)}};
   };
   for (const auto& f : r.fragment) j["fragment"].push_back(fragment_json(f));

@@ -75,8 +75,8 @@ BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const Benc
   // takes n per pixel as pow does.
   for (uint32_t lights : {1u, 4u}) {
     ThroughputOptions t;
-    for (const char* name :
-         {"empty", "blinn_phong", "fast_pow", "f_comb", "f_comb_minimax", "f_comb_minimax_pp", "f_comb_minimax_pp_both"}) {
+    for (const char* name : {"empty", "blinn_phong", "fast_pow", "f_comb", "f_comb_minimax", "f_comb_minimax_pp",
+                             "f_comb_minimax_pp_both"}) {
       t.kernels.push_back(*find_kernel(name));
     }
     t.shininess = o.shininess;
@@ -110,9 +110,8 @@ BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const Benc
   if (o.fragment && fragment_available()) {
     // Fragment cost: a full-screen shading pass (inside a sphere's silhouette) and the Teapot, 1 sample per pixel,
     // each with its no-specular floor (measure_fragment adds it).
-    const std::vector<std::string> models{"blinn_phong", "fast_pow", "schlick",    "spherical_gaussian",
-                                          "f_kv",        "f_kub",    "f_kub2",     "f_comb",
-                                          "f_comb_fit",  "f_comb_minimax"};
+    const std::vector<std::string> models{"blinn_phong", "fast_pow", "schlick", "spherical_gaussian", "f_kv",
+                                          "f_kub",       "f_kub2",   "f_comb",  "f_comb_fit",         "f_comb_minimax"};
     const uint32_t size = o.quick ? 128 : 1024;
     for (const FragmentScene& scene : {FragmentScene{"fullscreen", fs::path(o.assets) / "sphere.gltf", true},
                                        FragmentScene{"teapot", fs::path(o.assets) / "teapot.gltf", false}}) {

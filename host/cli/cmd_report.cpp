@@ -179,12 +179,11 @@ int run(const ReportOptions& o) {
   // The report's labels and groupings are the catalogue's: the script reads them instead of keeping a copy.
   nlohmann::json catalogue = nlohmann::json::array();
   for (const bench::Kernel& k : bench::all_kernels(true)) {
-    catalogue.push_back(
-        {{"name", k.name},
-         {"label", k.label},
-         {"same_function_as", k.same_function_as},
-         {"physically_based", k.brdf},
-         {"block_in_shader", k.block_in_shader}});
+    catalogue.push_back({{"name", k.name},
+                         {"label", k.label},
+                         {"same_function_as", k.same_function_as},
+                         {"physically_based", k.brdf},
+                         {"block_in_shader", k.block_in_shader}});
   }
   write_bytes_checked(data / "catalogue.json", catalogue.dump(1) + "\n");
   const int rc = run_child({o.python, script, work.path().string()}, data / "report.log");

@@ -102,7 +102,8 @@ double fast_pow_bound(double c, double n, double U, double value) {
   double m = std::frexp(c, &e);
   if (m < kFastPowSplit) m *= 2.0;
   const double ax = std::abs(m - 1.0);
-  const double S = ax * (std::abs(kLog2P[0]) + ax * (std::abs(kLog2P[1]) + ax * (std::abs(kLog2P[2]) + ax * std::abs(kLog2P[3]))));
+  const double S =
+      ax * (std::abs(kLog2P[0]) + ax * (std::abs(kLog2P[1]) + ax * (std::abs(kLog2P[2]) + ax * std::abs(kLog2P[3]))));
   const double dL = U * (7.0 * S + std::abs(L));
   const double y = std::max(n * L, -127.0);
   const double dy = n * dL + 1.5 * U * std::abs(y);

@@ -36,7 +36,8 @@ class Conform : public test::LavapipeTest {
 // The full default grid, every variant: what `fcomb conform` runs.
 TEST_F(Conform, EveryVariantPassesOnTheDefaultGrid) {
   const ConformReport r = run_conformance(*device_, ConformOptions{});
-  ASSERT_EQ(r.results.size(), 21u);  // 10 models + 2 in-shader (fits, minimax per pixel) + 2 f_pieces + 2 BRDFs + 5 fp16
+  ASSERT_EQ(r.results.size(),
+            21u);  // 10 models + 2 in-shader (fits, minimax per pixel) + 2 f_pieces + 2 BRDFs + 5 fp16
   for (const auto& v : r.results) {
     EXPECT_TRUE(v.passed()) << v.variant.name << ": " << v.failures << " failures, ratio " << v.max_tolerance_ratio;
     EXPECT_EQ(v.checked, v.inputs * r.shininess) << v.variant.name;
