@@ -46,6 +46,11 @@ set_tests_properties(device_check PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" 
 add_test(NAME lavapipe_costs_doc COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/formulations_table.py
          ${PROJECT_SOURCE_DIR}/report/data/bench_formulations.json ${PROJECT_SOURCE_DIR}/docs/lavapipe-costs.md --check)
 
+# report/README.md and report/report.json are what `fcomb report` makes from the committed report/data/.
+add_test(NAME report_regen COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_regen_test.sh $<TARGET_FILE:fcomb>
+                                   ${PROJECT_SOURCE_DIR})
+set_tests_properties(report_regen PROPERTIES TIMEOUT 300)
+
 # docs/engine-integration.md's per-pixel cost table is what the committed per-pixel benchmark file gives.
 add_test(NAME engine_integration_doc COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/formulations_table.py
          ${PROJECT_SOURCE_DIR}/report/data/bench_per_pixel.json ${PROJECT_SOURCE_DIR}/docs/engine-integration.md

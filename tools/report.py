@@ -217,7 +217,17 @@ def floor_sentence(bench):
             r = k.get("ratio_to_pow", {})
             parts.append(f"{r.get('median', float('nan')):.2f}x pow's time in the {k.get('scene')} scene "
                          f"(IQR {r.get('p25', float('nan')):.2f}-{r.get('p75', float('nan')):.2f})")
-    return ("; ".join(parts) + ".") if parts else "not in this bench.json (an older run)."
+    if not parts:
+        return "not in this bench.json (an older run)."
+    pow_ms = {k["scene"]: (k["time_ns"]["median"] * 1e-6, k.get("width"), k.get("height"))
+              for k in bench.get("fragment", []) if k.get("name") == "blinn_phong"}
+    size = ""
+    if "fullscreen" in pow_ms and "teapot" in pow_ms and pow_ms["fullscreen"][1:] == pow_ms["teapot"][1:]:
+        (f, w, h), (t, _, _) = pow_ms["fullscreen"], pow_ms["teapot"]
+        size = (f" With pow, the full-screen pass shades every one of its {w}x{h} pixels in {f:.1f} ms and the Teapot "
+                f"takes {t:.1f} ms at the same size while covering only part of the frame: most of the Teapot's time "
+                "is not the shading of its pixels.")
+    return "; ".join(parts) + "." + size
 
 
 def markdown(rows, fronts, conform, bench, analyze):

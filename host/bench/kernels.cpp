@@ -41,6 +41,7 @@ constexpr Formulation kFormulations[] = {
     {"f_comb_minimax_both", "f_comb_minimax", "F_COMB minimax (both sides)", "both polynomials evaluated, the value selected", 126},
     {"f_comb_minimax_select", "f_comb_minimax", "F_COMB minimax (two-cubic select)", "two-cubic select over the whole block: the library's form before issue 14", 127},
     {"f_comb_minimax_pp_both", "f_comb_minimax_pp", "F_COMB minimax per pixel (both)", "both segments' Horners in 1/n, results selected", 104},
+    {"f_comb_minimax_pp_one_segment", "f_comb_minimax_pp", "F_COMB minimax per pixel (one segment, probe)", "a probe: the n >= 3 segment for every n, no select (wrong for n < 3)", 134, true},
 };
 // clang-format on
 constexpr int kEmpty = 100;

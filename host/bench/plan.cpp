@@ -76,7 +76,7 @@ BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const Benc
   for (uint32_t lights : {1u, 4u}) {
     ThroughputOptions t;
     for (const char* name : {"empty", "blinn_phong", "fast_pow", "f_comb", "f_comb_minimax", "f_comb_minimax_pp",
-                             "f_comb_minimax_pp_both"}) {
+                             "f_comb_minimax_pp_both", "f_comb_minimax_pp_one_segment"}) {
       t.kernels.push_back(*find_kernel(name));
     }
     t.shininess = o.shininess;

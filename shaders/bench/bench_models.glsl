@@ -34,8 +34,20 @@
 #define FCOMB_BENCH_F_KV_FOLDED 131            // F_KV as c (1 - 0.786 n t), the product folded
 #define FCOMB_BENCH_SPHERICAL_GAUSSIAN_EXP2 132  // exp2(-n log2(e) t), the scale folded
 #define FCOMB_BENCH_F_COMB_T_FOLDED 133        // F_COMB's c q(u) in t, n folded into q's coefficients
+#define FCOMB_BENCH_F_COMB_MINIMAX_PP_ONE_SEGMENT 134  // a probe: the per-pixel block from the n >= 3 segment alone
 #define FCOMB_BENCH_F_PIECES 110          // fcomb_f_pieces on the block copied once per invocation (selects)
 #define FCOMB_BENCH_F_PIECES_INDEXED 111  // fcomb_f_pieces_at with coeff[i] loaded from the buffer (computed index)
+
+// A probe for the per-pixel minimax F_COMB's cost (issue 13): its block from the n >= 3 segment's quadratics for
+// every n, without the segment select (21 selects fewer). Wrong for n < 3 (conformance fails it there:
+// tests/conform/shaders/broken_minimax_pp_one_segment.comp); timed to show what a one-segment block could cost.
+FcombLobe fcomb_bench_minimax_pp_one_segment(float n) {
+  n = clamp(n, 1.0, 10000.0);
+  float x = 1.0 / n;
+  vec4 h = FCOMB_MMPP_H_HEAD0 + x * (FCOMB_MMPP_H_HEAD1 + x * FCOMB_MMPP_H_HEAD2);
+  vec4 b = FCOMB_MMPP_H_TAIL0 + x * (FCOMB_MMPP_H_TAIL1 + x * FCOMB_MMPP_H_TAIL2);
+  return fcomb_minimax_pp_block(n, h, b);
+}
 
 // The physically based BRDFs (library ids FCOMB_MODEL_COOK_TORRANCE, FCOMB_MODEL_LOW_ABC) take four cosines, not
 // one. They are made from c and three runtime factors in lobe.epicenter.xyz (host/bench/throughput.cpp), so they
@@ -74,6 +86,8 @@ float fcomb_bench_model(int model, float c, FcombLobe lobe) {
     case FCOMB_BENCH_F_COMB_MINIMAX_BOTH: return fcomb_f_comb_minimax_both(c, lobe);
     case FCOMB_BENCH_F_COMB_MINIMAX_SELECT: return fcomb_f_comb_minimax_select(c, lobe);
     case FCOMB_BENCH_F_COMB_MINIMAX_PP_BOTH: return fcomb_f_comb_minimax(c, fcomb_f_comb_minimax_from_n_both(lobe.shape.x));
+    case FCOMB_BENCH_F_COMB_MINIMAX_PP_ONE_SEGMENT:
+      return fcomb_f_comb_minimax(c, fcomb_bench_minimax_pp_one_segment(lobe.shape.x));
   }
   return fcomb_specular(model, c, lobe);
 }

@@ -27,13 +27,15 @@ layout(push_constant) uniform Params {
 FcombLobe pixel_lobe(float n, FcombLobe material) {
   if (FCOMB_MODEL == FCOMB_MODEL_F_COMB_MINIMAX_PP) return fcomb_f_comb_minimax_from_n(n);
   if (FCOMB_MODEL == FCOMB_BENCH_F_COMB_MINIMAX_PP_BOTH) return fcomb_f_comb_minimax_from_n_both(n);
+  if (FCOMB_MODEL == FCOMB_BENCH_F_COMB_MINIMAX_PP_ONE_SEGMENT) return fcomb_bench_minimax_pp_one_segment(n);
   FcombLobe l = material;
   l.shape.x = n;  // pow (and the in-shader paper fits) read n from here
   return l;
 }
 
 float light(float c, FcombLobe lobe) {
-  if (FCOMB_MODEL == FCOMB_MODEL_F_COMB_MINIMAX_PP || FCOMB_MODEL == FCOMB_BENCH_F_COMB_MINIMAX_PP_BOTH) {
+  if (FCOMB_MODEL == FCOMB_MODEL_F_COMB_MINIMAX_PP || FCOMB_MODEL == FCOMB_BENCH_F_COMB_MINIMAX_PP_BOTH ||
+      FCOMB_MODEL == FCOMB_BENCH_F_COMB_MINIMAX_PP_ONE_SEGMENT) {
     return fcomb_f_comb_minimax(c, lobe);
   }
   if (FCOMB_MODEL == FCOMB_MODEL_F_COMB || FCOMB_MODEL == FCOMB_MODEL_F_COMB_MINIMAX) {
