@@ -26,8 +26,11 @@ bool has_per_pixel_shininess(const ShadingModel& model) {
     case Model::f_kv:
     case Model::fast_pow:
     case Model::f_comb_minimax: return true;
-    default: return false;
+    case Model::f_kub:
+    case Model::f_kub2:
+    case Model::f_comb: return false;  // their blocks come from the host per material
   }
+  return false;  // unreachable: no default, so -Werror=switch makes every new Model choose
 }
 
 uint32_t draw_features(const Material& m, bool per_pixel_n, const MeshPrimitive& p) {
