@@ -1,8 +1,10 @@
 // fcomb's fast pow (shaders/include/fcomb/fast_pow.glsl, host/models/fast_pow.hpp): its error against c^n over
 // n in [1, 10000] (dense, real n), the float32 arithmetic against the double formula, and the properties the GLSL
 // header claims (continuous, monotone, exact at the ends). The float32 mirror below is the shader's arithmetic
-// operation for operation, bit operations included; this file is compiled with -ffp-contract=off so each line
-// rounds where the GLSL rounds.
+// operation for operation, bit operations included, with every multiply and add rounded on its own (this file is
+// compiled with -ffp-contract=off); glslc fuses some of them into fma, which rounds less, and the conformance
+// tolerance (fast_pow_bound) is derived for the unfused sequence, so it covers both.
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -118,6 +120,41 @@ TEST(FastPow, ExactAtTheEndsAndSaturates) {
   EXPECT_NEAR(fast_pow_f32(1e-30f, 1.0f), 1e-30f, 3e-4 * 1e-30);
   for (float c : {0x1p-126f, 0x1p-140f, 0x1.fffffep-127f}) EXPECT_LE(fast_pow_f32(c, 1.0f), 0x1p-126f) << c;
   for (float c : {0x1p-140f, 1e-30f}) EXPECT_EQ(fast_pow_f32(c, 10.0f), 0.0f) << c;
+}
+
+// The a-priori bound comes from the committed constants: the log2 fit's relative error and the exp2 fit's,
+// measured here on dense grids, are under the figures kFastPowBound is made of (4.87e-4, 1.04e-4), and within
+// 2 % of them (so the bound is the fits', not a loose cap).
+TEST(FastPow, BoundIsTheCommittedFitsErrors) {
+  using namespace fcomb;
+  const double lo = kFastPowSplit - 1.0, hi = 2.0 * kFastPowSplit - 1.0;
+  double log_rel = 0.0, exp_rel = 0.0;
+  for (int i = 0; i <= 200000; ++i) {
+    const double x = lo + (hi - lo) * i / 200000.0;
+    if (x == 0.0) continue;
+    const double p = k::kLog2P[0] + x * (k::kLog2P[1] + x * (k::kLog2P[2] + x * k::kLog2P[3]));
+    log_rel = std::max(log_rel, std::fabs(x * p / std::log2(1.0 + x) - 1.0));
+    const double f = i / 200000.0;
+    const double q = 1.0 + f * (k::kExp2Q[0] + f * (k::kExp2Q[1] + f * k::kExp2Q[2]));
+    exp_rel = std::max(exp_rel, std::fabs(q / std::exp2(f) - 1.0));
+  }
+  std::printf("log2 fit: %.4g relative, exp2 fit: %.4g relative\n", log_rel, exp_rel);
+  EXPECT_LE(log_rel, 4.87e-4);
+  EXPECT_GE(log_rel, 0.98 * 4.87e-4);
+  EXPECT_LE(exp_rel, 1.04e-4);
+  EXPECT_GE(exp_rel, 0.98 * 1.04e-4);
+  EXPECT_NEAR(kFastPowBound, 4.87e-4 / std::exp(1.0) + 1.04e-4, 1e-12);
+}
+
+// Denormal c: the double formula reads the float's bits as the shader does, so the two agree there too (to a
+// thousandth of the underflow floor 2^-126, where the float result is itself a denormal).
+TEST(FastPow, DenormalCosinesFollowTheShadersBits) {
+  for (float c : {0x1p-140f, 0x1p-127f, 0x1.fffffcp-127f, 0x1p-149f}) {
+    for (float n : {1.0f, 1.01f}) {
+      EXPECT_NEAR(fast_pow_f32(c, n), fast_pow(c, n), 1e-3 * 0x1p-126)
+          << c << " n=" << n;  // float32 denormals round to 2^-149
+    }
+  }
 }
 
 // Pinned ends: log2 is continuous where the exponent steps (m = sqrt(1/2) from above is m = sqrt 2 from below),

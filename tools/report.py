@@ -225,8 +225,8 @@ def floor_sentence(bench):
     if "fullscreen" in pow_ms and "teapot" in pow_ms and pow_ms["fullscreen"][1:] == pow_ms["teapot"][1:]:
         (f, w, h), (t, _, _) = pow_ms["fullscreen"], pow_ms["teapot"]
         size = (f" With pow, the full-screen pass shades every one of its {w}x{h} pixels in {f:.1f} ms and the Teapot "
-                f"takes {t:.1f} ms at the same size while covering only part of the frame: most of the Teapot's time "
-                "is not the shading of its pixels.")
+                f"takes {t:.1f} ms at the same size while covering only part of the frame; what makes up the "
+                "difference (its geometry, overdraw, its lights) was not taken apart.")
     return "; ".join(parts) + "." + size
 
 

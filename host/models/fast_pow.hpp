@@ -1,11 +1,15 @@
 // fcomb's fast pow: c^n as exp2(n log2 c) with both functions replaced by pinned minimax cubics (issue 14 item 5),
 // the double-precision formula of fcomb_fast_pow (shaders/include/fcomb/fast_pow.glsl): the same split of c into
 // exponent and mantissa, the same cubics (fast_pow_constants.hpp, float32 values), the same floor at 2^-127.
-// On the GPU the split and the exponent add are bit operations; here frexp and ldexp do them exactly.
+// On the GPU the split and the exponent add are bit operations; here frexp and ldexp do them exactly for normal c.
+// A denormal c (below 2^-126) has no normal exponent to split: the shader's bit arithmetic reads it as
+// 2^-127 (1 + x') or 2^-126 (1 + x') with a garbage x'; that is mirrored from the float's bits below.
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "fast_pow_constants.hpp"
 #include "lobe_variable.hpp"
@@ -22,14 +26,22 @@ inline constexpr double kFastPowBound = 4.87e-4 / 2.718281828459045 + 1.04e-4;
 // log2 c = e + x p(x), c = 2^e (1 + x), 1 + x in [split, 2 split).
 inline double fast_pow_log2(double c) {
   using namespace fast_pow_constants;
+  auto log2_of = [](double e, double x) {
+    return e + x * (kLog2P[0] + x * (kLog2P[1] + x * (kLog2P[2] + x * kLog2P[3])));
+  };
+  if (c < 0x1p-126) {  // denormal: the shader's bit arithmetic, on the float's bits
+    const int32_t bits = std::bit_cast<int32_t>(static_cast<float>(c));
+    const int32_t eb = (bits - 0x3F3504F3) >> 23;
+    const int32_t mbits = static_cast<int32_t>(static_cast<uint32_t>(bits) - (static_cast<uint32_t>(eb) << 23));
+    return log2_of(eb, static_cast<double>(std::bit_cast<float>(mbits)) - 1.0);
+  }
   int e = 0;
   double m = std::frexp(c, &e);  // c = m 2^e, m in [0.5, 1): below the split, move m into [1, 2 split)
   if (m < kFastPowSplit) {
     m *= 2.0;
     e -= 1;
   }
-  const double x = m - 1.0;
-  return e + x * (kLog2P[0] + x * (kLog2P[1] + x * (kLog2P[2] + x * kLog2P[3])));
+  return log2_of(e, m - 1.0);
 }
 
 // 2^y = 2^i q(f) for y <= 0, y floored at -127. For i = -127 the shader's exponent bits are 0 and q's mantissa bits

@@ -1,6 +1,6 @@
 #ifndef FCOMB_BENCH_LOBE_FORMS_GLSL
 #define FCOMB_BENCH_LOBE_FORMS_GLSL
-// Other formulations of F_KUB, F_KV and the spherical Gaussian than the library's, for the benchmark (issue 14
+// Other formulations of F_KUB, F_COMB, F_KV and the spherical Gaussian than the library's, for the benchmark (issue 14
 // item 2): the same function in exact arithmetic, with n folded into per-material constants so that n and the
 // multiply u = n t leave the per-evaluation work. The constants are made from the library's block in the shader;
 // the block is uniform in the throughput kernel, so LLVM makes them once per invocation and the timing is of the

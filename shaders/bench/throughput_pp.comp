@@ -57,8 +57,8 @@ void main() {
   vec4 n = material.shape.x * (vec4(1.0) + params.n_step * vec4(0.0, 0.25, 0.5, 0.75));
   vec4 acc = vec4(0.0);
   // Kept a loop, on purpose (throughput.comp unrolls): a fragment shader has one pixel per lane, and unrolled, the
-  // 64 pixels' blocks would all be live at once, a register pressure no fragment shader has (measured: the
-  // per-pixel minimax at 1.62x pow with 1 light unrolled, 1.13x as a loop, per-material F_COMB 0.71x and 0.78x).
+  // 64 pixels' blocks would all be live at once, a register pressure no fragment shader has (a one-off run, not
+  // committed, had the per-pixel minimax slower unrolled than as a loop).
   [[dont_unroll]] for (int k = 0; k < ITERATIONS / 4; ++k) {
     acc.x += shade(c, pixel_lobe(n.x, material), 0);
     acc.y += shade(c, pixel_lobe(n.y, material), 1);

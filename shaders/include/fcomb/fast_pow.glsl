@@ -19,7 +19,8 @@ const float fcomb_fast_pow_q3 = 0.07826796919107437;
 // (exact, Sterbenz). p interpolates at both ends, so log2 is exact at m = sqrt(1/2), 1, sqrt 2 and continuous where
 // e steps; near c = 1 the result keeps p's relative error (no cancellation: e = 0 there).
 // Domain: c in [0, 1] (c = 0 gives -127; denormals give values in [-127, -126]). Error: 4.9e-4 relative to
-// log2 c, plus 4 ULP of the result's terms. Cost: 2 int sub, 2 shift, 1 add, 3 mad, 1 mul, 1 int-to-float, 1 add.
+// log2 c, plus 4 ULP of the result's terms. Cost: 2 int sub, 2 shift, 1 add, 4 mad (glslc fuses x p + e),
+// 1 int-to-float: 10 ops.
 float fcomb_fast_pow_log2(float c) {
   int bits = floatBitsToInt(c);
   int e = (bits - 0x3F3504F3) >> 23;  // 0x3F3504F3 is float(sqrt(1/2)): e = floor(log2(c / sqrt(1/2)))
@@ -32,7 +33,7 @@ float fcomb_fast_pow_log2(float c) {
 // q(1) = 2, so the result is continuous where i steps, and 2^0 = 1 exactly. y is floored at -127, where the
 // exponent bits of 2^-127 q(0) are 0: the result is exactly 0; between -127 and -126 it is a denormal below 2^-126.
 // Domain: y <= 0, not NaN. Error: 1.03e-4 relative, plus 6 ULP. Cost: 1 max, 1 floor, 1 sub, 3 mad,
-// 1 float-to-int, 1 shift, 1 int add.
+// 1 float-to-int, 1 shift, 1 int add: 9 ops.
 float fcomb_fast_pow_exp2(float y) {
   y = max(y, -127.0);
   float i = floor(y);
@@ -44,7 +45,8 @@ float fcomb_fast_pow_exp2(float y) {
 // c^n, the exact Blinn-Phong lobe, to 2.2e-4 for every n: the error d of log2 c moves c^n by c^n ln2 n |log2 c| d,
 // which is at most d / e over all c and n (x e^-x <= 1/e), so the bound 4.9e-4 / e + 1.03e-4 = 2.8e-4 holds for
 // every n at once. Continuous and monotone in c; 1 at c = 1 (any n), 0 at c = 0 (n >= 1).
-// Domain: any c (clamped: NaN and c <= 0 give 0, c > 1 gives 1), finite n >= 1 (any finite n > 0 works).
+// Domain: any c (clamped: NaN and c <= 0 give 0, c > 1 gives 1), finite n >= 1 (for n < 1, c = 0
+// gives 2^-127n, not 0).
 // Error vs c^n: 2.2e-4 max abs over n in [1, 10000] (tests/fast_pow_test.cpp, at float c); vs its double
 // formula (fcomb::fast_pow) a few ULP (fcomb conform, variant fast_pow).
 // Cost: the clamp (1 cmp, 1 min, 1 select), 1 mul, then the two above: 23 ops, no division, no transcendental.
