@@ -132,11 +132,9 @@ TEST(FastPow, BoundIsTheCommittedFitsErrors) {
   for (int i = 0; i <= 200000; ++i) {
     const double x = lo + (hi - lo) * i / 200000.0;
     if (x == 0.0) continue;
-    const double p = k::kLog2P[0] + x * (k::kLog2P[1] + x * (k::kLog2P[2] + x * k::kLog2P[3]));
-    log_rel = std::max(log_rel, std::fabs(x * p / std::log2(1.0 + x) - 1.0));
+    log_rel = std::max(log_rel, std::fabs(fast_pow_x_p(x) / std::log2(1.0 + x) - 1.0));
     const double f = i / 200000.0;
-    const double q = 1.0 + f * (k::kExp2Q[0] + f * (k::kExp2Q[1] + f * k::kExp2Q[2]));
-    exp_rel = std::max(exp_rel, std::fabs(q / std::exp2(f) - 1.0));
+    exp_rel = std::max(exp_rel, std::fabs(fast_pow_q(f) / std::exp2(f) - 1.0));
   }
   std::printf("log2 fit: %.4g relative, exp2 fit: %.4g relative\n", log_rel, exp_rel);
   EXPECT_LE(log_rel, 4.87e-4);
@@ -162,9 +160,8 @@ TEST(FastPow, DenormalCosinesFollowTheShadersBits) {
 TEST(FastPow, ContinuousWhereTheSplitsStep) {
   using namespace fcomb;
   const double lo = kFastPowSplit - 1.0, hi = 2.0 * kFastPowSplit - 1.0;
-  auto xp = [](double x) { return x * (k::kLog2P[0] + x * (k::kLog2P[1] + x * (k::kLog2P[2] + x * k::kLog2P[3]))); };
-  EXPECT_NEAR(xp(hi) - 1.0, xp(lo), 1e-7);  // log2 m at 2 split, less 1, equals log2 m at split
-  EXPECT_NEAR(1.0 + k::kExp2Q[0] + k::kExp2Q[1] + k::kExp2Q[2], 2.0, 1e-7);
+  EXPECT_NEAR(fast_pow_x_p(hi) - 1.0, fast_pow_x_p(lo), 1e-7);  // log2 m at 2 split, less 1, equals log2 m at split
+  EXPECT_NEAR(fast_pow_q(1.0), 2.0, 1e-7);
 }
 
 // Monotone in c: over consecutive float cosines, in the double formula and in float32 (up to 1 ULP of rounding).

@@ -97,11 +97,8 @@ double minimax_pp_coefficient_terms(double n, double u, bool head) {
 double fast_pow_bound(double c, double n, double U, double value) {
   if (c <= 0.0) return 0.0;
   using namespace fast_pow_constants;
-  const double L = fast_pow_log2(c);
-  int e = 0;
-  double m = std::frexp(c, &e);
-  if (m < kFastPowSplit) m *= 2.0;
-  const double ax = std::abs(m - 1.0);
+  const FastPowSplit split = fast_pow_split(c);
+  const double L = split.e + fast_pow_x_p(split.x), ax = std::abs(split.x);
   const double S =
       ax * (std::abs(kLog2P[0]) + ax * (std::abs(kLog2P[1]) + ax * (std::abs(kLog2P[2]) + ax * std::abs(kLog2P[3]))));
   const double dL = U * (7.0 * S + std::abs(L));

@@ -23,17 +23,26 @@ inline constexpr double kFastPowSplit = 0x1.6a09e6p-1;
 inline constexpr double kFastPowMaxError = 2.2e-4;
 inline constexpr double kFastPowBound = 4.87e-4 / 2.718281828459045 + 1.04e-4;
 
-// log2 c = e + x p(x), c = 2^e (1 + x), 1 + x in [split, 2 split).
-inline double fast_pow_log2(double c) {
+// The two cubics: log2(1 + x) ~ x p(x) on [split - 1, 2 split - 1), 2^f ~ q(f) on [0, 1).
+inline double fast_pow_x_p(double x) {
   using namespace fast_pow_constants;
-  auto log2_of = [](double e, double x) {
-    return e + x * (kLog2P[0] + x * (kLog2P[1] + x * (kLog2P[2] + x * kLog2P[3])));
-  };
+  return x * (kLog2P[0] + x * (kLog2P[1] + x * (kLog2P[2] + x * kLog2P[3])));
+}
+inline double fast_pow_q(double f) {
+  using namespace fast_pow_constants;
+  return 1.0 + f * (kExp2Q[0] + f * (kExp2Q[1] + f * kExp2Q[2]));
+}
+
+// c = 2^e (1 + x) with 1 + x in [split, 2 split), as the shader splits c's bits (c > 0).
+struct FastPowSplit {
+  double e, x;
+};
+inline FastPowSplit fast_pow_split(double c) {
   if (c < 0x1p-126) {  // denormal: the shader's bit arithmetic, on the float's bits
     const int32_t bits = std::bit_cast<int32_t>(static_cast<float>(c));
     const int32_t eb = (bits - 0x3F3504F3) >> 23;
     const int32_t mbits = static_cast<int32_t>(static_cast<uint32_t>(bits) - (static_cast<uint32_t>(eb) << 23));
-    return log2_of(eb, static_cast<double>(std::bit_cast<float>(mbits)) - 1.0);
+    return {static_cast<double>(eb), static_cast<double>(std::bit_cast<float>(mbits)) - 1.0};
   }
   int e = 0;
   double m = std::frexp(c, &e);  // c = m 2^e, m in [0.5, 1): below the split, move m into [1, 2 split)
@@ -41,16 +50,20 @@ inline double fast_pow_log2(double c) {
     m *= 2.0;
     e -= 1;
   }
-  return log2_of(e, m - 1.0);
+  return {static_cast<double>(e), m - 1.0};
+}
+
+// log2 c = e + x p(x).
+inline double fast_pow_log2(double c) {
+  const FastPowSplit s = fast_pow_split(c);
+  return s.e + fast_pow_x_p(s.x);
 }
 
 // 2^y = 2^i q(f) for y <= 0, y floored at -127. For i = -127 the shader's exponent bits are 0 and q's mantissa bits
 // read as the denormal (q - 1) 2^-126: 0 at f = 0. Mirrored here so the two agree bit for bit in that corner.
 inline double fast_pow_exp2(double y) {
-  using namespace fast_pow_constants;
   y = std::max(y, -127.0);
-  const double i = std::floor(y), f = y - i;
-  const double q = 1.0 + f * (kExp2Q[0] + f * (kExp2Q[1] + f * kExp2Q[2]));
+  const double i = std::floor(y), q = fast_pow_q(y - i);
   return i <= -127.0 ? std::ldexp(q - 1.0, -126) : std::ldexp(q, static_cast<int>(i));
 }
 
