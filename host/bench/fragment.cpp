@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "bench/kernels.hpp"
 #include "render/frame_setup.hpp"
 #include "render/renderer.hpp"
 #include "render/render_targets.hpp"
@@ -15,13 +16,10 @@
 namespace fcomb::bench {
 namespace {
 
-// The FCOMB_BENCH_EMPTY id (shaders/bench/bench_models.glsl): not a library model, so fcomb_specular gives 0.
-constexpr int kNoLobeId = 100;
-
 render::ShadingPlan without_lobe(render::ShadingPlan plan) {
-  for (auto& s : plan.sets) s.model.glsl_id = kNoLobeId;
-  for (auto& m : plan.pipelines) m.glsl_id = kNoLobeId;
-  for (auto& v : plan.variants) v.model.glsl_id = kNoLobeId;
+  for (auto& s : plan.sets) s.model.glsl_id = kEmptyKernelId;
+  for (auto& m : plan.pipelines) m.glsl_id = kEmptyKernelId;
+  for (auto& v : plan.variants) v.model.glsl_id = kEmptyKernelId;
   return plan;
 }
 

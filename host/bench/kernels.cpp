@@ -44,7 +44,6 @@ constexpr Formulation kFormulations[] = {
     {"f_comb_minimax_pp_one_segment", "f_comb_minimax_pp", "F_COMB minimax per pixel (one segment, probe)", "a probe: the n >= 3 segment for every n, no select (wrong for n < 3)", 134, true},
 };
 // clang-format on
-constexpr int kEmpty = 100;
 
 Kernel kernel_of(const CatalogueEntry& e, bool fp16) {
   Kernel k;
@@ -65,7 +64,7 @@ Kernel kernel_of(const CatalogueEntry& e, bool fp16) {
 std::vector<Kernel> all_kernels(bool with_fp16) {
   std::vector<Kernel> k(1);
   k[0].name = k[0].label = "empty";
-  k[0].model_id = kEmpty;
+  k[0].model_id = kEmptyKernelId;
   k[0].coefficients = Model::f_comb;
   k[0].note = "loop overhead: returns c";
   for (const CatalogueEntry& e : kCatalogue) {

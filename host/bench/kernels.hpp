@@ -10,6 +10,10 @@
 
 namespace fcomb::bench {
 
+// FCOMB_BENCH_EMPTY (shaders/bench/bench_models.glsl): the loop-overhead kernel's id. Not a library model, so
+// fcomb_specular returns 0 for it: the fragment bench's no-specular floor uses it too.
+inline constexpr int kEmptyKernelId = 100;
+
 struct Kernel {
   std::string name;  // "f_comb", "f_comb_branch", "f_kub_f16", "empty", ...
   int model_id = 0;  // FCOMB_MODEL_* or FCOMB_BENCH_* (shaders/bench/bench_models.glsl)
