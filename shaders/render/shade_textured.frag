@@ -84,8 +84,9 @@ void main() {
   vec3 n = v_normal;
   float n2 = dot(n, n);
   vec3 N = n2 > 1e-20 ? n * inversesqrt(n2) : normalize(cross(dFdx(v_world), dFdy(v_world)));
-  bool back = gl_FrontFacing != (pc.facing > 0.0);
-  if (back) N = -N;
+  // The normal map is applied in the front face's frame; a back face then takes the result negated, so a
+  // double-sided sheet's back is its front turned over (a bump on the front is a dent behind), as glTF-Sample-Viewer
+  // does by negating its whole frame. Flipping N alone would mirror the map's tilt through the surface instead.
   if (has(FEATURE_NORMAL_TEXTURE)) {
     vec3 t = normal_texel * 2.0 - 1.0;
     t.xy *= m.factors.z;
@@ -94,8 +95,7 @@ void main() {
       vec3 T = v_tangent.xyz - N * dot(N, v_tangent.xyz);
       float t2 = dot(T, T);
       T = t2 > 1e-20 ? T * inversesqrt(t2) : vec3(0.0);
-      // Back faces: N was flipped, so the bitangent built from it flips with it and the frame stays right-handed.
-      frame_tbn = mat3(T, cross(N, T) * v_tangent.w * (back ? -1.0 : 1.0), N);
+      frame_tbn = mat3(T, cross(N, T) * v_tangent.w, N);
     } else {
       frame_tbn = derivative_frame(N, v_world, normal_uv);
     }
@@ -103,6 +103,7 @@ void main() {
     float m2 = dot(mapped, mapped);
     if (m2 > 1e-20) N = mapped * inversesqrt(m2);
   }
+  if (gl_FrontFacing != (pc.facing > 0.0)) N = -N;
   vec3 V = normalize(frame.eye.xyz - v_world);
 
   FcombLobe lobe = m.lobe;

@@ -70,7 +70,10 @@ struct QuadTexture {
   int wrap = 10497;
   std::optional<std::array<double, 2>> transform_offset{};  // KHR_texture_transform offset
   std::optional<std::array<double, 2>> transform_scale{};
-  double scale = 1.0;  // normalTexture.scale
+  std::optional<double> transform_rotation{};  // radians
+  std::optional<int> transform_tex_coord{};    // the extension's texCoord override
+  int tex_coord = 0;                           // textureInfo.texCoord
+  double scale = 1.0;                          // normalTexture.scale, occlusionTexture.strength
 };
 
 // A 2 x 2 quad in the z = 0 plane facing +Z (uv (0, 0) at its top-left corner, (1, 1) at the bottom-right), camera
@@ -84,13 +87,16 @@ struct QuadSceneDesc {
   std::optional<QuadTexture> metallic_roughness_texture{};
   std::optional<QuadTexture> normal_texture{};
   std::optional<QuadTexture> emissive_texture{};
+  std::optional<QuadTexture> occlusion_texture{};
   std::string alpha_mode = "OPAQUE";
   double alpha_cutoff = 0.5;
   bool double_sided = false;
   bool tangents = false;                                 // TANGENT (1, 0, 0, 1)
+  bool uv1_mirrored = false;                             // TEXCOORD_1 = (1 - u, v)
   std::optional<std::array<uint8_t, 4>> vertex_color{};  // COLOR_0 as normalized UNSIGNED_BYTE VEC4, every vertex
   bool camera_behind = false;                            // camera on -Z, looking at the quad's back
   double light_elevation_deg = 0.0;  // > 0: the light comes from above (+Y), tilted this far from the quad's normal
+  bool light_behind = false;         // the light travels along +Z, onto the quad's back (elevation as above)
   ImageSource source = ImageSource::data_uri;
   std::string image_prefix = "tex";  // external_file: images are <prefix><n>.png
   uint32_t subdivisions = 1;         // quads per side (a finer mesh gives the highlight per-vertex detail)

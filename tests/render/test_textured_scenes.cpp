@@ -111,7 +111,7 @@ std::vector<uint8_t> png_header_only(uint32_t width, uint32_t height) {
 
 QuadScene quad_scene(const QuadSceneDesc& d) {
   using nlohmann::json;
-  std::vector<float> pos, nrm, uv, tan;
+  std::vector<float> pos, nrm, uv, uv1, tan;
   std::vector<uint32_t> idx;
   const uint32_t n = std::max(d.subdivisions, 1u);
   for (uint32_t j = 0; j <= n; ++j) {
@@ -120,6 +120,7 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
       pos.insert(pos.end(), {-1.0f + 2.0f * u, 1.0f - 2.0f * v, 0.0f});
       nrm.insert(nrm.end(), {0.0f, 0.0f, 1.0f});
       uv.insert(uv.end(), {u, v});
+      uv1.insert(uv1.end(), {1.0f - u, v});
       tan.insert(tan.end(), {1.0f, 0.0f, 0.0f, 1.0f});
     }
   }
@@ -169,6 +170,13 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
                          {"type", "VEC4"}});
     attributes["TANGENT"] = 4;
   }
+  if (d.uv1_mirrored) {
+    attributes["TEXCOORD_1"] = accessors.size();
+    accessors.push_back({{"bufferView", add_view(uv1.data(), uv1.size() * 4, 34962)},
+                         {"componentType", 5126},
+                         {"count", vc},
+                         {"type", "VEC2"}});
+  }
   if (d.vertex_color) {
     std::vector<uint8_t> colors;
     for (std::size_t i = 0; i < vc; ++i) colors.insert(colors.end(), d.vertex_color->begin(), d.vertex_color->end());
@@ -199,10 +207,13 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
         {{"magFilter", t.mag_filter}, {"minFilter", t.min_filter}, {"wrapS", t.wrap}, {"wrapT", t.wrap}});
     textures.push_back({{"source", images.size() - 1}, {"sampler", samplers.size() - 1}});
     json info = {{"index", textures.size() - 1}};
-    if (t.transform_offset || t.transform_scale) {
+    if (t.tex_coord != 0) info["texCoord"] = t.tex_coord;
+    if (t.transform_offset || t.transform_scale || t.transform_rotation || t.transform_tex_coord) {
       json tt = json::object();
       if (t.transform_offset) tt["offset"] = {(*t.transform_offset)[0], (*t.transform_offset)[1]};
       if (t.transform_scale) tt["scale"] = {(*t.transform_scale)[0], (*t.transform_scale)[1]};
+      if (t.transform_rotation) tt["rotation"] = *t.transform_rotation;
+      if (t.transform_tex_coord) tt["texCoord"] = *t.transform_tex_coord;
       info["extensions"] = {{"KHR_texture_transform", tt}};
       transform_used = true;
     }
@@ -222,6 +233,10 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
     material["normalTexture"]["scale"] = d.normal_texture->scale;
   }
   if (d.emissive_texture) material["emissiveTexture"] = texture(*d.emissive_texture);
+  if (d.occlusion_texture) {
+    material["occlusionTexture"] = texture(*d.occlusion_texture);
+    material["occlusionTexture"]["strength"] = d.occlusion_texture->scale;
+  }
   if (d.shininess) material["extras"] = {{"fcomb", {{"shininess", *d.shininess}}}};
 
   json j;
@@ -251,7 +266,12 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
   // Light node: rotating -Z about X by -elevation makes it travel down and onto the quad's front.
   const double half = -0.5 * d.light_elevation_deg * 3.14159265358979323846 / 180.0;
   json light = {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}};
-  if (d.light_elevation_deg != 0.0) light["rotation"] = {std::sin(half), 0.0, 0.0, std::cos(half)};
+  if (d.light_behind) {
+    // A half turn about Y after the tilt: (0, 1, 0, 0) * (sin h, 0, 0, cos h) = (0, cos h, -sin h, 0).
+    light["rotation"] = {0.0, std::cos(half), -std::sin(half), 0.0};
+  } else if (d.light_elevation_deg != 0.0) {
+    light["rotation"] = {std::sin(half), 0.0, 0.0, std::cos(half)};
+  }
   j["nodes"] = json::array({{{"mesh", 0}}, camera, light});
   j["scenes"] = json::array({{{"nodes", {0, 1, 2}}}});
   j["scene"] = 0;

@@ -7,6 +7,7 @@
 
 #include "render/gpu_textures.hpp"
 #include "render/input_error.hpp"
+#include "render/render_report.hpp"
 #include "render/texture_decode.hpp"
 #include "render/texture_mips.hpp"
 #include "render_fixture.hpp"
@@ -160,6 +161,170 @@ TEST_F(TextureRenderTest, NormalMapTiltsTheShadingInBothFrames) {
   d.normal_texture = QuadTexture{TestImage::solid(4, 4, {128, 128, 255, 255})};
   const FloatImage flat_map = draw(load_quad(d, "flatmap.gltf"));
   EXPECT_NEAR(channel(flat_map, kLo, kLo, 0), channel(flat, kLo, kLo, 0), 0.01);
+}
+
+// Back faces of a double-sided quad with the same map: the back's normal is the front's negated, (0, -0.5, -0.866)
+// in world space, so a light from behind and above gives N.L = cos 60 = 0.5 and one from behind and below N.L = 1.
+// (Negating N alone would mirror the tilt: 1 and 0.5, the other way round.) Both frames.
+TEST_F(TextureRenderTest, NormalMapOnABackFaceIsTheFrontsTurnedOver) {
+  QuadSceneDesc d;
+  d.roughness = 0.2;
+  d.double_sided = true;
+  d.camera_behind = true;
+  d.light_behind = true;
+  d.light_elevation_deg = 30.0;
+  const FloatImage flat = draw(load_quad(d, "flat.gltf"));
+  const double ambient = channel(flat, kLo, kLo, 0) - std::cos(30.0 * 3.14159265358979 / 180.0);
+  d.normal_texture = QuadTexture{TestImage::solid(4, 4, {128, 191, 238, 255})};
+  for (bool tangents : {false, true}) {
+    SCOPED_TRACE(tangents ? "TANGENT" : "derivative frame");
+    d.tangents = tangents;
+    d.light_elevation_deg = 30.0;
+    const FloatImage above = draw(load_quad(d, "above.gltf"));
+    EXPECT_NEAR(channel(above, kLo, kLo, 0) - ambient, 0.5, 0.02);
+    d.light_elevation_deg = -30.0;
+    const FloatImage below = draw(load_quad(d, "below.gltf"));
+    EXPECT_NEAR(channel(below, kLo, kLo, 0) - ambient, 1.0, 0.02);
+  }
+}
+
+// Occlusion darkens the ambient term only: radiance = ambient * base * (1 + strength * (texel - 1)) + the lights'.
+// The texel is linear (no sRGB decode): 128 is 0.502.
+TEST_F(TextureRenderTest, OcclusionScalesTheAmbientTermByItsStrength) {
+  QuadSceneDesc d;
+  d.roughness = 0.2;
+  const FloatImage none = draw(load_quad(d, "none.gltf"));
+  const double ambient = channel(none, kLo, kLo, 0) - 1.0;  // white, N.L = 1
+  ASSERT_GT(ambient, 0.005);
+  const double occ = 128.0 / 255.0;
+  for (double strength : {1.0, 0.5}) {
+    SCOPED_TRACE(strength);
+    d.occlusion_texture = QuadTexture{TestImage::solid(2, 2, {128, 0, 0, 255})};
+    d.occlusion_texture->scale = strength;
+    const FloatImage img = draw(load_quad(d, "occluded.gltf"));
+    EXPECT_NEAR(channel(img, kLo, kLo, 0) - 1.0, ambient * (1.0 + strength * (occ - 1.0)), 2e-4);
+  }
+}
+
+// TEXCOORD_1 mirrors u. The base colour texture on set 1 shows the checker mirrored left to right; the texture
+// transform's texCoord overrides the textureInfo's either way.
+TEST_F(TextureRenderTest, SecondTexcoordSetAndTheTransformsOverride) {
+  QuadSceneDesc d;
+  d.roughness = 0.2;
+  d.uv1_mirrored = true;
+  d.base_color_texture = checker();
+  const auto top_left_is = [&](const FloatImage& img, int c) {
+    return channel(img, kLo, kLo, c) > 0.9 && channel(img, kLo, kLo, (c + 1) % 3) < 0.05;
+  };
+  EXPECT_TRUE(top_left_is(draw(load_quad(d, "set0.gltf")), 0));  // red
+  d.base_color_texture->tex_coord = 1;
+  const FloatImage set1 = draw(load_quad(d, "set1.gltf"));
+  EXPECT_TRUE(top_left_is(set1, 1));              // green: the top-right texel
+  EXPECT_GT(channel(set1, kHi, kLo, 0), 0.9);     // red on the right
+  EXPECT_GT(channel(set1, kHi, kHi, 2), 0.9);     // blue at the bottom right
+  d.base_color_texture->transform_tex_coord = 0;  // the override wins over texCoord 1
+  EXPECT_TRUE(top_left_is(draw(load_quad(d, "override0.gltf")), 0));
+  d.base_color_texture->tex_coord = 0;
+  d.base_color_texture->transform_tex_coord = 1;
+  EXPECT_TRUE(top_left_is(draw(load_quad(d, "override1.gltf")), 1));
+}
+
+// The extension's own example (its README, "Example JSON") rotates by +pi/2 with offset (0, 1): uv' = (v, 1 - u),
+// the image turned clockwise on the quad. The quad's top-left (uv 0.25, 0.25) samples (0.25, 0.75), the blue texel;
+// its top-right the red, bottom-left the grey, bottom-right the green. The other sign of the rotation (the listing's
+// matrix read as column-major, KhronosGroup/glTF#1563) would put green at the top-left.
+TEST_F(TextureRenderTest, TextureTransformRotationTurnsTheImageClockwise) {
+  QuadSceneDesc d;
+  d.roughness = 0.2;
+  d.base_color_texture = checker();
+  d.base_color_texture->transform_rotation = 1.57079632679;
+  d.base_color_texture->transform_offset = std::array<double, 2>{0.0, 1.0};
+  const FloatImage img = draw(load_quad(d));
+  EXPECT_GT(channel(img, kLo, kLo, 2), 0.9);  // blue
+  EXPECT_LT(channel(img, kLo, kLo, 1), 0.05);
+  EXPECT_GT(channel(img, kHi, kLo, 0), 0.9);  // red
+  EXPECT_LT(channel(img, kHi, kLo, 1), 0.05);
+  EXPECT_GT(channel(img, kHi, kHi, 1), 0.9);  // green
+  EXPECT_LT(channel(img, kHi, kHi, 0), 0.05);
+  EXPECT_LT(std::abs(channel(img, kLo, kHi, 0) - channel(img, kLo, kHi, 2)), 0.01);  // grey
+}
+
+// Scale 2 in u takes uv to [0, 2]: at u = 0.625 and 0.875 (u' = 1.25, 1.75) REPEAT samples red then green,
+// CLAMP_TO_EDGE green twice, MIRRORED_REPEAT green then red. Texture: red | green.
+TEST_F(TextureRenderTest, WrapModesDecideWhatLiesPastTheEdge) {
+  TestImage img = TestImage::solid(2, 1, {255, 0, 0, 255});
+  img.set(1, 0, {0, 255, 0, 255});
+  const uint32_t x_at[4] = {13, 25, 38, 50};  // u = 0.125, 0.375, 0.625, 0.875
+  struct Case {
+    int wrap;
+    const char* colours;  // r or g at each x
+  };
+  for (const Case c : {Case{10497, "rgrg"}, Case{33071, "rggg"}, Case{33648, "rggr"}}) {
+    SCOPED_TRACE(c.wrap);
+    QuadSceneDesc d;
+    d.roughness = 0.2;
+    d.base_color_texture = QuadTexture{img};
+    d.base_color_texture->wrap = c.wrap;
+    d.base_color_texture->transform_scale = std::array<double, 2>{2.0, 1.0};
+    const FloatImage out = draw(load_quad(d));
+    for (int i = 0; i < 4; ++i) {
+      const int lit = c.colours[i] == 'r' ? 0 : 1;
+      EXPECT_GT(channel(out, x_at[i], kLo, lit), 0.9) << "x " << x_at[i];
+      EXPECT_LT(channel(out, x_at[i], kLo, 1 - lit), 0.05) << "x " << x_at[i];
+    }
+  }
+}
+
+// A 256 x 256 one-texel checker of sRGB black and white seen across ~50 pixels (LOD ~2.4): trilinear filtering reads
+// the generated mips, which average in linear light to 0.5 everywhere; NEAREST without mips aliases to texels of 0
+// and 1. Values are divided by a white texture's render.
+TEST_F(TextureRenderTest, TrilinearFilteringReadsTheMipChain) {
+  TestImage fine = TestImage::solid(256, 256, {0, 0, 0, 255});
+  for (uint32_t y = 0; y < 256; ++y) {
+    for (uint32_t x = (y % 2); x < 256; x += 2) fine.set(x, y, {255, 255, 255, 255});
+  }
+  QuadSceneDesc d;
+  d.roughness = 0.2;
+  d.base_color_texture = QuadTexture{TestImage::solid(2, 2, {255, 255, 255, 255})};
+  const FloatImage white = draw(load_quad(d, "white.gltf"));
+  d.base_color_texture = QuadTexture{fine, 9729, 9987};  // LINEAR, LINEAR_MIPMAP_LINEAR
+  const FloatImage trilinear = draw(load_quad(d, "trilinear.gltf"));
+  d.base_color_texture = QuadTexture{fine};  // NEAREST, NEAREST
+  const FloatImage nearest = draw(load_quad(d, "nearest.gltf"));
+  double tri_lo = 1e9, tri_hi = -1e9;
+  uint32_t dark = 0, bright = 0;
+  for (uint32_t y = kLo - 3; y <= kLo + 3; ++y) {
+    for (uint32_t x = kLo - 3; x <= kLo + 3; ++x) {
+      const double w = channel(white, x, y, 1);
+      ASSERT_GT(w, 0.5);
+      const double t = channel(trilinear, x, y, 1) / w;
+      tri_lo = std::min(tri_lo, t);
+      tri_hi = std::max(tri_hi, t);
+      const double n = channel(nearest, x, y, 1) / w;
+      dark += n < 0.1 ? 1 : 0;
+      bright += n > 0.9 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(tri_lo, 0.45);
+  EXPECT_LT(tri_hi, 0.55);
+  EXPECT_GT(dark, 5u);
+  EXPECT_GT(bright, 5u);
+}
+
+// BLEND is drawn opaque (README, docs/rendering.md): the plan warns, the render JSON says so, and coverage is 1
+// where alpha is 0.25.
+TEST_F(TextureRenderTest, BlendIsDrawnOpaqueWithAWarning) {
+  QuadSceneDesc d;
+  d.base_color = {1.0, 1.0, 1.0, 0.25};
+  d.alpha_mode = "BLEND";
+  const Scene scene = load_quad(d);
+  const Rendered r = render(scene, "blinn_phong", kSize, VK_SAMPLE_COUNT_1_BIT);
+  ASSERT_EQ(r.plan.warnings.size(), 1u);
+  EXPECT_EQ(r.plan.warnings[0], "material 'quad': alphaMode BLEND is drawn opaque");
+  const nlohmann::json j = plan_json(scene, r.plan);
+  EXPECT_EQ(j["materials"][0]["alpha_mode"], "BLEND (drawn opaque)");
+  EXPECT_EQ(j["warnings"][0], r.plan.warnings[0]);
+  EXPECT_EQ(channel(r.image, kSize / 2, kSize / 2, 3), 1.0);
 }
 
 TEST_F(TextureRenderTest, EmissiveTextureTimesFactorInSrgb) {
