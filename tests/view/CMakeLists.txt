@@ -4,7 +4,8 @@ add_executable(fcomb_view_image_diff image_diff.cpp)
 target_link_libraries(fcomb_view_image_diff PRIVATE OpenImageIO::OpenImageIO)
 
 add_test(NAME view_window COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_test.sh $<TARGET_FILE:fcomb>
-                                  $<TARGET_FILE:fcomb_view_image_diff> ${PROJECT_SOURCE_DIR}/assets/teapot.gltf)
+                                  $<TARGET_FILE:fcomb_view_image_diff> ${PROJECT_SOURCE_DIR}/assets/teapot.gltf
+                                  $<TARGET_FILE:fcomb_make_test_scenes> ${PROJECT_SOURCE_DIR}/../shared/scenes/Cube/Cube.gltf)
 set_tests_properties(view_window PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 300)
 
 # The key and camera logic and the table sRGB encoder, no window or device needed.

@@ -2,6 +2,7 @@
 # fcomb view end to end under Xvfb, on lavapipe with --validation (any validation message fails the viewer: exit 1):
 #   1. --screenshot (the presented image read back from the swapchain) equals `fcomb render`'s PNG of the same scene,
 #      options and size, with and without the overlay (outside its band);
+#   1b. textured scenes: the window equals render's PNG;
 #   2. a real screenshot of the window taken from the X server (xwd -id) equals the same PNG outside the overlay band;
 #   3. real X input (xdotool): Right switches the model (window title, log and image follow, and the window then
 #      equals `fcomb render --model <that model>`), Up multiplies n by 1.25 (equals `render --shininess 100`), a
@@ -15,6 +16,8 @@ set -u
 fcomb=$1
 image_diff=$2
 scene=$3
+make_scenes=$4  # fcomb_make_test_scenes: writes textured.gltf
+cube=$5         # the shared glTF sample Cube; absent: only the generated textured scene is viewed
 for tool in xvfb-run xwd xdotool; do
   command -v "$tool" >/dev/null || { echo "FAIL: $tool is not installed (tools/setup.sh installs it)"; exit 1; }
 done
@@ -82,6 +85,20 @@ expect 0 "view --exposure 1 --tonemap none" -- "$fcomb" view "$scene" "${common[
 same "$tmp/shot_ev.png" "$tmp/ref_ev.png" 0 "view with --exposure 1 --tonemap none differs from fcomb render's"
 if "$image_diff" "$tmp/shot_ev.png" "$tmp/ref.png" --expect-different >/dev/null; then pass; else
   fail "--exposure 1 --tonemap none changed nothing on screen"; fi
+
+# Textured scenes (the generated quad: base colour, roughness texture, MASK; and the shared glTF sample Cube where
+# this checkout has it beside it) reach the window as they reach render's PNG: textures, samplers and per-pixel n
+# go through the same renderer.
+"$make_scenes" "$tmp/scenes" >/dev/null || fail "make_test_scenes"
+textured=("$tmp/scenes/textured.gltf")
+[ -f "$cube" ] && textured+=("$cube")
+for t in "${textured[@]}"; do
+  tex=(--width $W --height $H --model f_comb_minimax --validation)
+  expect 0 "render $(basename "$t")" -- "$fcomb" render "$t" --out "$tmp/tex_ref.png" "${tex[@]}"
+  expect 0 "view $(basename "$t")" -- "$fcomb" view "$t" "${tex[@]}" --frames 2 --no-overlay \
+    --screenshot "$tmp/tex_shot.png"
+  same "$tmp/tex_shot.png" "$tmp/tex_ref.png" 0 "view of $(basename "$t") differs from fcomb render"
+done
 
 # --- 2./3. the live window: X server screenshots and real input ----------------------------------------------------
 mark=0
