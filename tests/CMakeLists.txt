@@ -46,6 +46,11 @@ set_tests_properties(device_check PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" 
 add_test(NAME lavapipe_costs_doc COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/formulations_table.py
          ${PROJECT_SOURCE_DIR}/report/data/bench_formulations.json ${PROJECT_SOURCE_DIR}/docs/lavapipe-costs.md --check)
 
+# docs/lavapipe-costs.md's fragment breakdown is what the two committed fragment benchmark runs give.
+add_test(NAME lavapipe_fragment_doc COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/formulations_table.py
+         ${PROJECT_SOURCE_DIR}/report/data/bench_fragment.json ${PROJECT_SOURCE_DIR}/docs/lavapipe-costs.md
+         --block fragment-breakdown --rerun ${PROJECT_SOURCE_DIR}/report/data/bench_fragment_rerun.json --check)
+
 # report/README.md and report/report.json are what `fcomb report` makes from the committed report/data/.
 add_test(NAME report_regen COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_regen_test.sh $<TARGET_FILE:fcomb>
                                    ${PROJECT_SOURCE_DIR})

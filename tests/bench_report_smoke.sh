@@ -13,6 +13,11 @@ names = {k['name'] for k in j['throughput'][0]['kernels']}
 assert {'empty', 'blinn_phong', 'f_comb', 'f_comb_branch', 'f_kub'} <= names, names
 assert all(k['time_ns']['count'] == 3 and k['time_ns']['median'] > 0 for k in j['throughput'][0]['kernels'])
 assert {f['scene'] for f in j['fragment']} == {'fullscreen', 'teapot'}
+parts = {'clear', 'flat', 'no_specular', 'pow', 'pow_rgba16f', 'pow_msaa4', 'readback_copy', 'host_read'}
+for scene in ('fullscreen', 'teapot'):
+    rows = {f['part']: f for f in j['fragment_breakdown'] if f['scene'] == scene}
+    assert set(rows) == parts, (scene, set(rows))
+    assert rows['pow']['ratio_to_pow']['median'] == 1.0 and all(r['ms']['median'] > 0 for r in rows.values()), rows
 assert j['scaling'] and j['render_scaling'] and j['op_counts']['f_comb']['total'] > 0 and j['host_cost']
 "
 check "bench rejects a bad kernel" bash -c "'$fcomb' bench --quick --kernel nope 2>/dev/null; test \$? -eq 2"

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""Tables made from a committed `fcomb bench --json` file: the formulation table of docs/lavapipe-costs.md and
-the per-pixel cost table of docs/engine-integration.md.
+"""Tables made from a committed `fcomb bench --json` file: the formulation and fragment-breakdown tables of
+docs/lavapipe-costs.md and the per-pixel cost table of docs/engine-integration.md.
 
     formulations_table.py BENCH_JSON DOC [--block B]          rewrite DOC's generated block B from BENCH_JSON
     formulations_table.py BENCH_JSON DOC [--block B] --check  exit 1 when DOC's block differs from BENCH_JSON's
+    --rerun BENCH_JSON2 (fragment-breakdown only): a column with a second run's medians
 
-B is `formulations` (default: the throughput runs, every kernel) or `per-pixel` (the per-pixel runs, 1 and 4
-lights). The block sits between `<!-- BEGIN generated:B -->` and `<!-- END generated:B -->`.
+B is `formulations` (default: the throughput runs, every kernel), `per-pixel` (the per-pixel runs, 1 and 4
+lights) or `fragment-breakdown` (what a fragment pass's time is made of, both scenes). The block sits between `<!-- BEGIN generated:B -->` and `<!-- END generated:B -->`.
 Exit codes: 0 done / equal, 1 differs, 2 bad usage or input.
 """
 import json
@@ -70,20 +71,82 @@ def per_pixel_table(bench):
     return "\n".join(lines)
 
 
+BREAKDOWN_PARTS = [
+    ("clear", "render pass with no draws: clear and store of the RGBA32F + depth targets"),
+    ("flat", "every draw, fragment writes the base colour: vertex stage, rasterisation, depth, colour writes"),
+    ("no_specular", "full shading without the lobe (the net columns' floor)"),
+    ("pow", "full shading with pow: the reference pass"),
+    ("pow_rgba16f", "the same pass into an RGBA16F target"),
+    ("pow_msaa4", "the same pass with 4 samples per pixel and the resolve"),
+    ("readback_copy", "copy of pow's result image into the host-visible buffer (GPU timestamps)"),
+    ("host_read", "the host's read of that buffer into floats (CPU wall clock)"),
+]
+
+
+def breakdown_rows(bench):
+    rows = {(r["scene"], r["part"]): r for r in bench.get("fragment_breakdown", [])}
+    if not all((s, p) in rows for s in ("fullscreen", "teapot") for p, _ in BREAKDOWN_PARTS):
+        fail("the bench file needs fragment_breakdown rows for both scenes (fcomb bench with fragment measurements)")
+    return rows
+
+
+def breakdown_table(bench, rerun=None):
+    rows = breakdown_rows(bench)
+    again = breakdown_rows(rerun) if rerun is not None else None
+    scenes = ["fullscreen", "teapot"]
+    head = "| part | what it times |"
+    for s in ("full screen", "Teapot"):
+        head += f" {s}: ms | {s}: / pow's pass, median [IQR] |" + (f" {s}: rerun |" if again else "")
+    lines = [head, "|---|---|" + "---|" * (len(scenes) * (3 if again else 2))]
+    for part, what in BREAKDOWN_PARTS:
+        cells = []
+        for s in scenes:
+            r = rows[(s, part)]
+            q = r["ratio_to_pow"]
+            cells += [f"{r['ms']['median']:.2f}", f"{q['median']:.2f} [{q['p25']:.2f}, {q['p75']:.2f}]"]
+            if again:
+                cells.append(f"{again[(s, part)]['ratio_to_pow']['median']:.2f}")
+        lines.append(f"| `{part}` | {what} | " + " | ".join(cells) + " |")
+    med = {k: r["ratio_to_pow"]["median"] for k, r in rows.items()}
+    lines.append("")
+    lines.append("Shares of pow's pass, as differences of the medians above (full screen / Teapot): " + "; ".join(
+        f"{label} {med[('fullscreen', b)] - (med[('fullscreen', a)] if a else 0):.2f} / "
+        f"{med[('teapot', b)] - (med[('teapot', a)] if a else 0):.2f}"
+        for label, a, b in [("clear", None, "clear"), ("geometry, rasterisation and writes", "clear", "flat"),
+                            ("shading without the lobe", "flat", "no_specular"), ("the lobe", "no_specular", "pow")]
+    ) + ".")
+    w = rows[("fullscreen", "pow")]
+    reps = w["ms"]["count"]
+    lines.append("")
+    lines.append(
+        f"{bench['device']}, {bench['driver']}; {w['width']}x{w['height']}, n = {bench['throughput'][0]['shininess']:g}, one sample per pixel unless "
+        f"named, {reps} repetitions, the passes interleaved, ratios within each repetition"
+        + ("; the rerun column is a second run's median." if again else ".")
+    )
+    return "\n".join(lines)
+
+
 def main(argv):
     args = argv[1:]
     check = "--check" in args
     args = [a for a in args if a != "--check"]
-    block_name = "formulations"
-    if "--block" in args:
-        i = args.index("--block")
+
+    def option(flag, default):
+        if flag not in args:
+            return default
+        i = args.index(flag)
         if i + 1 >= len(args):
-            fail("--block needs a name")
-        block_name = args[i + 1]
+            fail(f"{flag} needs a value")
+        value = args[i + 1]
         del args[i : i + 2]
-    makers = {"formulations": table, "per-pixel": per_pixel_table}
+        return value
+
+    block_name = option("--block", "formulations")
+    rerun_path = option("--rerun", None)
+    makers = {"formulations": table, "per-pixel": per_pixel_table, "fragment-breakdown": breakdown_table}
     if len(args) != 2 or block_name not in makers:
-        fail("usage: formulations_table.py BENCH_JSON DOC [--block formulations|per-pixel] [--check]")
+        fail("usage: formulations_table.py BENCH_JSON DOC [--block formulations|per-pixel|fragment-breakdown] "
+             "[--check]")
     bench_path, doc_path = args
     begin, end = f"<!-- BEGIN generated:{block_name} -->", f"<!-- END generated:{block_name} -->"
     try:
@@ -91,7 +154,13 @@ def main(argv):
             bench = json.load(f)
         with open(doc_path) as f:
             doc = f.read()
-        block = makers[block_name](bench)
+        if rerun_path is not None:
+            if block_name != "fragment-breakdown":
+                fail("--rerun is for the fragment-breakdown block")
+            with open(rerun_path) as f:
+                block = breakdown_table(bench, json.load(f))
+        else:
+            block = makers[block_name](bench)
     except (OSError, ValueError, KeyError, TypeError, IndexError) as e:
         fail(f"{e.__class__.__name__}: {e}")
     if begin not in doc or end not in doc:

@@ -225,8 +225,9 @@ def floor_sentence(bench):
     if "fullscreen" in pow_ms and "teapot" in pow_ms and pow_ms["fullscreen"][1:] == pow_ms["teapot"][1:]:
         (f, w, h), (t, _, _) = pow_ms["fullscreen"], pow_ms["teapot"]
         size = (f" With pow, the full-screen pass shades every one of its {w}x{h} pixels in {f:.1f} ms and the Teapot "
-                f"takes {t:.1f} ms at the same size while covering only part of the frame; what makes up the "
-                "difference (its geometry, overdraw, its lights) was not taken apart.")
+                f"takes {t:.1f} ms at the same size while covering only part of the frame. What each pass is made of "
+                "(clear and store of the targets, geometry and rasterisation, shading, the lobe, read-back) is "
+                "measured by `fcomb bench`'s fragment breakdown: docs/lavapipe-costs.md, Finding 5.")
     return "; ".join(parts) + "." + size
 
 

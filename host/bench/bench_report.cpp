@@ -87,6 +87,18 @@ std::string fragment_table(const std::vector<FragmentResult>& rows) {
   return s;
 }
 
+std::string fragment_breakdown_table(const std::vector<FragmentPart>& rows) {
+  std::string s =
+      "| scene | part | size | time (ms, median) | IQR | time / pow's pass (median [IQR]) |\n"
+      "|---|---|---|---|---|---|\n";
+  for (const auto& f : rows) {
+    s += fmt::format("| {} | {} | {}x{} | {:.3f} | {:.3f}-{:.3f} | {:.3f} [{:.3f}, {:.3f}] |\n", f.scene, f.part,
+                     f.width, f.height, f.ms.median, f.ms.p25, f.ms.p75, f.ratio_to_pow.median, f.ratio_to_pow.p25,
+                     f.ratio_to_pow.p75);
+  }
+  return s;
+}
+
 nlohmann::json to_json(const BenchReport& r) {
   nlohmann::json j = {{"device", r.device}, {"driver", r.driver}};
   for (const auto& t : r.per_pixel) {
@@ -151,6 +163,14 @@ nlohmann::json to_json(const BenchReport& r) {
   };
   for (const auto& f : r.fragment) j["fragment"].push_back(fragment_json(f));
   for (const auto& f : r.render_scaling) j["render_scaling"].push_back(fragment_json(f));
+  for (const auto& f : r.fragment_breakdown) {
+    j["fragment_breakdown"].push_back({{"scene", f.scene},
+                                       {"part", f.part},
+                                       {"width", f.width},
+                                       {"height", f.height},
+                                       {"ms", stats_json(f.ms)},
+                                       {"ratio_to_pow", stats_json(f.ratio_to_pow)}});
+  }
   for (const auto& h : r.host_cost) {
     j["host_cost"].push_back({{"model", h.model}, {"source", h.source}, {"ns", stats_json(h.ns)}});
   }

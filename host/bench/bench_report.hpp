@@ -33,8 +33,9 @@ struct BenchReport {
   std::vector<ScalingPoint> scaling;
   std::vector<std::pair<std::string, OpCounts>> op_counts;
   std::vector<HostCostRow> host_cost;
-  std::vector<FragmentResult> fragment;        // per scene and model
-  std::vector<FragmentResult> render_scaling;  // teapot at several resolutions
+  std::vector<FragmentResult> fragment;          // per scene and model
+  std::vector<FragmentResult> render_scaling;    // teapot at several resolutions
+  std::vector<FragmentPart> fragment_breakdown;  // per scene: what the pass's time is made of
 };
 
 std::string throughput_table(const ThroughputResult& r);  // with r.options.lights > 0: the per-pixel table
@@ -42,6 +43,7 @@ std::string op_count_table(const BenchReport& r);
 std::string host_cost_table(const BenchReport& r);
 std::string scaling_table(const BenchReport& r);
 std::string fragment_table(const std::vector<FragmentResult>& rows);
+std::string fragment_breakdown_table(const std::vector<FragmentPart>& rows);
 nlohmann::json to_json(const BenchReport& r);
 
 }  // namespace fcomb::bench

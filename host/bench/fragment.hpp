@@ -41,6 +41,27 @@ struct FragmentResult {
 // returns 0 for those), so the compiler drops the lobe and the half vector and keeps the rest of the pass.
 inline constexpr const char* kNoSpecular = "no_specular";
 
+// What a fragment pass's time is made of: the same scene and size as measure_fragment's, each part timed in the same
+// repetitions and divided by pow's pass (RGBA32F, 1 sample) of that repetition.
+//   clear          the render pass with no draws: clear and store of the targets;
+//   flat           every draw, the fragment shader writing the base colour only (kFlatFragmentId): rasterisation,
+//                  the vertex stage, depth and the colour writes;
+//   no_specular    the full shading without the lobe (measure_fragment's floor);
+//   pow            the full shading with pow (the reference, 1.0);
+//   pow_rgba16f    pow into an RGBA16F target instead of RGBA32F;
+//   pow_msaa4      pow with 4 samples per pixel and the resolve (skipped where the device lacks 4x MSAA);
+//   readback_copy  the copy of pow's result into the host-visible buffer (GPU timestamps after the pass);
+//   host_read      the host's read of that buffer into floats (wall clock, CPU; not GPU time).
+struct FragmentPart {
+  std::string scene;
+  std::string part;
+  uint32_t width = 0, height = 0;
+  Stats ms;
+  Stats ratio_to_pow;
+};
+std::vector<FragmentPart> measure_fragment_breakdown(const vk::Device& device, const FragmentScene& scene,
+                                                     const FragmentOptions& options);
+
 // False in an executable built without the renderer (fcomb-core, fragment_unavailable.cpp): run_plan then skips
 // the fragment sections and says so, and measure_fragment must not be called.
 bool fragment_available();

@@ -11,4 +11,9 @@ std::vector<FragmentResult> measure_fragment(const vk::Device&, const FragmentSc
   throw std::logic_error("measure_fragment called in a build without the renderer (check fragment_available)");
 }
 
+std::vector<FragmentPart> measure_fragment_breakdown(const vk::Device&, const FragmentScene&, const FragmentOptions&) {
+  throw std::logic_error(
+      "measure_fragment_breakdown called in a build without the renderer (check fragment_available)");
+}
+
 }  // namespace fcomb::bench

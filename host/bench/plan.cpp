@@ -112,30 +112,32 @@ BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const Benc
     // each with its no-specular floor (measure_fragment adds it).
     const std::vector<std::string> models{"blinn_phong", "fast_pow", "schlick", "spherical_gaussian", "f_kv",
                                           "f_kub",       "f_kub2",   "f_comb",  "f_comb_fit",         "f_comb_minimax"};
-    const uint32_t size = o.quick ? 128 : 1024;
-    for (const FragmentScene& scene : {FragmentScene{"fullscreen", fs::path(o.assets) / "sphere.gltf", true},
-                                       FragmentScene{"teapot", fs::path(o.assets) / "teapot.gltf", false}}) {
-      FragmentOptions f;
-      f.models = models;
-      f.shininess = o.shininess;
-      f.width = f.height = size;
-      f.repetitions = o.quick ? 2 : 9;
-      f.warmup = 1;
-      f.progress = progress;
+    const std::vector<FragmentScene> scenes{{"fullscreen", fs::path(o.assets) / "sphere.gltf", true},
+                                            {"teapot", fs::path(o.assets) / "teapot.gltf", false}};
+    FragmentOptions f;
+    f.models = models;
+    f.shininess = o.shininess;
+    f.width = f.height = o.quick ? 128 : 1024;
+    f.repetitions = o.quick ? 2 : 9;
+    f.warmup = 1;
+    f.progress = progress;
+    for (const FragmentScene& scene : scenes) {
       const auto rows = measure_fragment(device, scene, f);
       report.fragment.insert(report.fragment.end(), rows.begin(), rows.end());
     }
     done(BenchSection::fragment);
+    for (const FragmentScene& scene : scenes) {  // the same scenes and size, taken apart
+      const auto rows = measure_fragment_breakdown(device, scene, f);
+      report.fragment_breakdown.insert(report.fragment_breakdown.end(), rows.begin(), rows.end());
+    }
+    done(BenchSection::fragment_breakdown);
     if (o.scaling) {
       for (uint32_t side : o.quick ? std::vector<uint32_t>{64, 128} : std::vector<uint32_t>{256, 512, 1024, 2048}) {
-        FragmentOptions f;
-        f.models = {"blinn_phong", "f_comb"};
-        f.shininess = o.shininess;
-        f.width = f.height = side;
-        f.repetitions = o.quick ? 2 : 5;
-        f.warmup = 1;
-        f.progress = progress;
-        const auto rows = measure_fragment(device, {"teapot", fs::path(o.assets) / "teapot.gltf", false}, f);
+        FragmentOptions sized = f;
+        sized.models = {"blinn_phong", "f_comb"};
+        sized.width = sized.height = side;
+        sized.repetitions = o.quick ? 2 : 5;
+        const auto rows = measure_fragment(device, scenes[1], sized);
         report.render_scaling.insert(report.render_scaling.end(), rows.begin(), rows.end());
       }
       done(BenchSection::render_scaling);

@@ -38,12 +38,13 @@ BenchPlan make_plan(BenchOptions options);
 
 // The report's parts, in the order run_plan fills them.
 enum class BenchSection {
-  device,          // device and driver
-  throughput,      // one more entry of throughput (one per distribution)
-  per_pixel,       // one more entry of per_pixel (1 light, then 4 lights)
-  scaling,         // only with options.scaling
-  fragment,        // only with options.fragment
-  render_scaling,  // only with options.fragment and options.scaling
+  device,              // device and driver
+  throughput,          // one more entry of throughput (one per distribution)
+  per_pixel,           // one more entry of per_pixel (1 light, then 4 lights)
+  scaling,             // only with options.scaling
+  fragment,            // only with options.fragment
+  fragment_breakdown,  // only with options.fragment
+  render_scaling,      // only with options.fragment and options.scaling
   op_counts,
   host_cost,
 };

@@ -75,6 +75,10 @@ int run(const BenchCliOptions& o) {
       case bench::BenchSection::fragment:
         std::printf("fragment cost (one sample per pixel):\n\n%s\n", bench::fragment_table(report.fragment).c_str());
         break;
+      case bench::BenchSection::fragment_breakdown:
+        std::printf("what a fragment pass's time is made of (ratios to pow's pass, same repetition):\n\n%s\n",
+                    bench::fragment_breakdown_table(report.fragment_breakdown).c_str());
+        break;
       case bench::BenchSection::render_scaling:
         std::printf("render time against resolution (Teapot):\n\n%s\n",
                     bench::fragment_table(report.render_scaling).c_str());

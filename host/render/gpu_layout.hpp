@@ -11,6 +11,9 @@
 namespace fcomb::render::gpu_layout {
 
 inline constexpr uint32_t kMaxLights = 16;  // the frame UBO's fixed array; more lights are an InputError
+// shade.frag's RENDER_FLAT_FRAGMENT_ID: as the model id, the fragment writes the base colour only (the fragment
+// bench's flat pass; the test render.ModelsRenderTest.FlatPassWritesTheBaseColour holds the two together).
+inline constexpr int kFlatFragmentId = 101;
 
 inline constexpr uint32_t kLightDirectional = 0;
 inline constexpr uint32_t kLightPoint = 1;

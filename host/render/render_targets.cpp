@@ -113,8 +113,25 @@ VkSampleCountFlagBits choose_samples(const vk::Device& device, const TargetForma
   return static_cast<VkSampleCountFlagBits>(n);
 }
 
-RenderTargets::RenderTargets(const vk::Device& device, uint32_t width, uint32_t height, VkSampleCountFlagBits samples)
-    : formats_(choose_formats(device)),
+namespace {
+
+TargetFormats formats_with(const vk::Device& device, VkFormat color) {
+  TargetFormats f = choose_formats(device);
+  if (color == VK_FORMAT_UNDEFINED) return f;
+  if (!vk::supports_optimal_features(device, color,
+                                     VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT)) {
+    throw InputError(
+        fmt::format("device '{}' cannot render to colour format {}", device.info().name, static_cast<int>(color)));
+  }
+  f.color = color;
+  return f;
+}
+
+}  // namespace
+
+RenderTargets::RenderTargets(const vk::Device& device, uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
+                             VkFormat color_format)
+    : formats_(formats_with(device, color_format)),
       samples_(samples),
       pass_(device, pass_desc(formats_, samples)),
       color_(device, {formats_.color, width, height, samples == VK_SAMPLE_COUNT_1_BIT ? kResultUsage : kMsaaColorUsage,

@@ -45,7 +45,10 @@ VkSampleCountFlagBits choose_samples(const vk::Device& device, const TargetForma
 
 class RenderTargets {
  public:
-  RenderTargets(const vk::Device& device, uint32_t width, uint32_t height, VkSampleCountFlagBits samples);
+  // color_format: VK_FORMAT_UNDEFINED takes choose_formats' colour; another format (the fragment bench's target
+  // breakdown) must support colour attachment and transfer source, else InputError.
+  RenderTargets(const vk::Device& device, uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
+                VkFormat color_format = VK_FORMAT_UNDEFINED);
 
   const vk::RenderPass& pass() const { return pass_; }
   const vk::Framebuffer& framebuffer() const { return framebuffer_; }

@@ -46,10 +46,10 @@ void put_matrix(float (&dst)[16], const glm::dmat4& m) {
 }  // namespace
 
 Renderer::Renderer(const vk::Device& device, const Scene& scene, uint32_t width, uint32_t height,
-                   VkSampleCountFlagBits samples)
+                   VkSampleCountFlagBits samples, VkFormat color_format)
     : device_(device),
       scene_(scene),
-      targets_(device, width, height, samples),
+      targets_(device, width, height, samples, color_format),
       gpu_scene_(device, scene),
       frame_(vk::Buffer::host_visible(device, sizeof(gpu_layout::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT)),
       materials_(vk::Buffer::host_visible(
@@ -64,7 +64,7 @@ Renderer::Renderer(const vk::Device& device, const Scene& scene, uint32_t width,
       textured_fragment_(device, gpu::embedded_spirv("shade_textured.frag.spv")) {
   set_ = layout_.allocate_set({frame_, materials_, gpu_scene_.draws()});
   textured_set_ = textured_layout_.allocate_set({frame_, materials_, gpu_scene_.draws()});
-  if (device.timestamp_valid_bits() > 0) timestamps_.emplace(device, 2);
+  if (device.timestamp_valid_bits() > 0) timestamps_.emplace(device, 3);
 }
 
 Renderer::~Renderer() = default;
@@ -191,14 +191,18 @@ RenderOutput Renderer::render(const FrameSettings& frame, const ShadingPlan& pla
     vk::RenderPass::end(cb);
     if (timestamps_) timestamps_->write(cb, 1, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
     targets_.record_readback(cb);
+    if (timestamps_) timestamps_->write(cb, 2, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
   });
   RenderOutput out;
+  const auto read_start = Clock::now();
   out.image = targets_.read_result();
+  out.timings.read_ms = ms_since(read_start);
   out.timings.submit_ms = ms_since(start);
   out.timings.pipelines_ms = pending_pipeline_ms_;
   if (timestamps_) {
     const auto ticks = timestamps_->read_ticks();
     out.timings.gpu_ms = timestamps_->elapsed_ns(ticks, 0, 1) * 1e-6;
+    out.timings.readback_gpu_ms = timestamps_->elapsed_ns(ticks, 1, 2) * 1e-6;
   }
   return out;
 }

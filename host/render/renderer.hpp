@@ -36,9 +36,11 @@ struct FrameSettings {
 };
 
 struct RenderTimings {
-  double pipelines_ms = 0.0;  // pipelines built for this render (0 when all were cached)
-  double gpu_ms = -1.0;       // render pass on the GPU by timestamp queries; -1 when the queue has none
-  double submit_ms = 0.0;     // record + submit + wait + readback, wall clock
+  double pipelines_ms = 0.0;      // pipelines built for this render (0 when all were cached)
+  double gpu_ms = -1.0;           // render pass on the GPU by timestamp queries; -1 when the queue has none
+  double submit_ms = 0.0;         // record + submit + wait + readback, wall clock
+  double readback_gpu_ms = -1.0;  // the result image's copy into the host-visible buffer, by timestamps; -1: none
+  double read_ms = 0.0;           // the host's read of that buffer into the float image, wall clock
 };
 
 struct RenderOutput {
@@ -49,8 +51,9 @@ struct RenderOutput {
 class Renderer {
  public:
   // `device` and `scene` must outlive the renderer (it keeps references; geometry is uploaded here).
-  Renderer(const vk::Device& device, const Scene& scene, uint32_t width, uint32_t height,
-           VkSampleCountFlagBits samples);
+  // color_format: as RenderTargets' (VK_FORMAT_UNDEFINED: the default float target).
+  Renderer(const vk::Device& device, const Scene& scene, uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
+           VkFormat color_format = VK_FORMAT_UNDEFINED);
   ~Renderer();
 
   // Renders with the plan's materials; pipelines for the plan's models are built if not cached yet.

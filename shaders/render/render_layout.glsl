@@ -9,6 +9,8 @@
 #define RENDER_LIGHT_DIRECTIONAL 0
 #define RENDER_LIGHT_POINT 1
 #define RENDER_LIGHT_SPOT 2
+// FCOMB_MODEL's value for shade.frag's flat measurement pass (host/render/gpu_layout.hpp kFlatFragmentId).
+#define RENDER_FLAT_FRAGMENT_ID 101
 
 struct RenderLight {
   vec4 position;   // xyz world position; w = type

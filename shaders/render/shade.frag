@@ -26,6 +26,13 @@ layout(location = 1) in vec3 v_normal;
 layout(location = 0) out vec4 out_color;
 
 void main() {
+  // Measurement hook, not a model: the fragment bench's "flat" pass (host/bench/fragment.cpp) writes the base colour
+  // and nothing else, so rasterisation, the vertex stage and the target's writes are timed without the shading. The
+  // specialization constant removes this branch from every real model's pipeline.
+  if (FCOMB_MODEL == RENDER_FLAT_FRAGMENT_ID) {
+    out_color = vec4(materials[pc.material].base_color.rgb, 1.0);
+    return;
+  }
   // Interpolated normals can cancel to zero between opposing vertex normals; fall back to the face normal.
   vec3 n = v_normal;
   float n2 = dot(n, n);

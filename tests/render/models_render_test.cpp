@@ -7,6 +7,7 @@
 #include <iterator>
 #include <cmath>
 
+#include "render/gpu_layout.hpp"
 #include "render/image_output.hpp"
 #include "render/shading_model.hpp"
 #include "render_fixture.hpp"
@@ -23,6 +24,34 @@ double max_sum(const FloatImage& img) {
 }
 
 class ModelsRenderTest : public RenderTest {};
+
+// The fragment bench's flat pass (host/bench/fragment.hpp, measure_fragment_breakdown): with the model id
+// gpu_layout::kFlatFragmentId every covered pixel is the material's base colour exactly, no lighting, and the
+// background stays; so the host constant and shade.frag's RENDER_FLAT_FRAGMENT_ID are the same number.
+TEST_F(ModelsRenderTest, FlatPassWritesTheBaseColour) {
+  const Scene scene = load(standard_sphere());
+  const FrameOptions options{};
+  const Rendered lit = render(scene, "blinn_phong", 64, VK_SAMPLE_COUNT_1_BIT, options);
+  ShadingPlan flat = lit.plan;
+  for (auto& v : flat.variants) v.model.glsl_id = gpu_layout::kFlatFragmentId;
+  Renderer renderer(*device_, scene, 64, 64, VK_SAMPLE_COUNT_1_BIT);
+  const FloatImage img = renderer.render(lit.frame.settings, flat).image;
+  const glm::vec3 base = scene.materials[0].base_color;
+  std::size_t covered = 0, lit_differs = 0;
+  for (uint32_t y = 0; y < 64; ++y) {
+    for (uint32_t x = 0; x < 64; ++x) {
+      const float* v = img.at(x, y);
+      if (v[3] < 1.0f) continue;
+      ++covered;
+      EXPECT_EQ(v[0], base.r);
+      EXPECT_EQ(v[1], base.g);
+      EXPECT_EQ(v[2], base.b);
+      lit_differs += std::abs(lit.image.at(x, y)[0] - v[0]) > 0.01f ? 1 : 0;
+    }
+  }
+  EXPECT_GT(covered, 500u);
+  EXPECT_GT(lit_differs, covered / 2);  // the lit render is not flat: the hook is not the normal path
+}
 
 TEST_F(ModelsRenderTest, EveryModelRendersCleanly) {
   SphereSceneDesc desc = standard_sphere();
