@@ -23,6 +23,7 @@ assert j['scaling'] and j['render_scaling'] and j['op_counts']['f_comb']['total'
 check "bench rejects a bad kernel" bash -c "'$fcomb' bench --quick --kernel nope 2>/dev/null; test \$? -eq 2"
 check "report from the bench run" "$fcomb" report --quick --out "$tmp/report" --bench "$tmp/bench.json"
 check "report page and plots" test -s "$tmp/report/README.md" -a -s "$tmp/report/report.json" -a -s "$tmp/report/pareto_32-100.png"
+check "report says what the fragment passes are made of" grep -q "What the passes are made of (" "$tmp/report/README.md"
 check "report lists the physically based models' cost" grep -q "^| Cook-Torrance (Beckmann) | [0-9]" "$tmp/report/README.md"
 check "report rejects a missing input" bash -c "'$fcomb' report --out '$tmp/r2' --bench /nonexistent.json 2>/dev/null; test \$? -eq 2"
 data="$(cd "$(dirname "$0")/.." && pwd)/report/data"

@@ -1,5 +1,6 @@
-// Float32 error of the benchmark's formulations of F_KUB, F_KV and the spherical Gaussian with n folded into
-// per-material constants (shaders/bench/lobe_forms.glsl) beside the library's forms, against the double formula,
+// Float32 error of the benchmark's formulations of F_KUB, F_KUB2, F_COMB, F_KV and the spherical Gaussian with n
+// folded into per-material constants, and of the cubics expanded in c (shaders/bench/lobe_forms.glsl), beside the
+// library's forms, against the double formula,
 // over n in [1, 10000] and cosines that include the hard ones next to 1 (issue 14 item 2: a formulation counts only
 // if it keeps fcomb's 2e-6 float32 target). The per-material constants are made in float, as the shader makes them.
 // Compiled with -ffp-contract=off: each line rounds where the GLSL rounds. exp and exp2 are the C library's (close
@@ -35,6 +36,18 @@ float kub_t(float c, const float b[4], float n, float u_tail) {
   t = t < 0.0f ? 0.0f : t;
   const float p = b[0] + t * (a1 + t * (a2 + t * a3));
   return std::fmin(t < t_tail ? std::fmax(p, 0.0f) : 0.0f, 1.0f);
+}
+// fcomb_cubic_c_form: the cubic expanded in c, d_k made in float from the block; cut at c_tail = 1 - u_tail / n.
+float cubic_c_form(float c, const float b[4], float n, float u_tail) {
+  const float n2 = n * n, n3 = n2 * n;
+  const float d0 = b[0] + b[1] * n + b[2] * n2 + b[3] * n3;
+  const float d1 = -(b[1] * n + 2.0f * b[2] * n2 + 3.0f * b[3] * n3);
+  const float d2 = b[2] * n2 + 3.0f * b[3] * n3;
+  const float d3 = -b[3] * n3;
+  const float c_tail = 1.0f - u_tail / n;
+  c = std::fmin(c, 1.0f);
+  const float p = d0 + c * (d1 + c * (d2 + c * d3));
+  return std::fmin(c > c_tail ? std::fmax(p, 0.0f) : 0.0f, 1.0f);
 }
 // fcomb_f_comb (library) and fcomb_f_comb_t_folded, from the block as the GPU gets it (gpu::lobe_params).
 float comb_library(float c, const fcomb::gpu::LobeParams& b) {
@@ -92,14 +105,16 @@ std::vector<float> shininesses() {
 
 struct Errors {
   double library = 0.0, folded = 0.0;
+  double c_form = 0.0;          // the cubics only: fcomb_cubic_c_form
+  double c_form_small_n = 0.0;  // the same for n <= 16
 };
 
 // Near the tail cut either side is right when the float u (or t) and the double one straddle u_tail: those
 // cosines are skipped (the conformance harness accepts both values there).
-Errors kub_errors() {
+Errors cubic_errors(fcomb::Model model) {
   Errors e;
   for (float n : shininesses()) {
-    const fcomb::ModelInstance ref(fcomb::Model::f_kub, n);
+    const fcomb::ModelInstance ref(model, n);
     const auto* k = ref.cubic();
     const float b[4] = {static_cast<float>(k->b[0]), static_cast<float>(k->b[1]), static_cast<float>(k->b[2]),
                         static_cast<float>(k->b[3])};
@@ -110,6 +125,9 @@ Errors kub_errors() {
       const double exact = ref(c);
       e.library = std::max(e.library, std::fabs(kub_library(c, b, n, u_tail) - exact));
       e.folded = std::max(e.folded, std::fabs(kub_t(c, b, n, u_tail) - exact));
+      const double c_err = std::fabs(cubic_c_form(c, b, n, u_tail) - exact);
+      e.c_form = std::max(e.c_form, c_err);
+      if (n <= 16.0f) e.c_form_small_n = std::max(e.c_form_small_n, c_err);
     }
   }
   return e;
@@ -148,10 +166,29 @@ Errors closed_form_errors(fcomb::Model m, Lib lib, Folded folded) {
 }
 
 TEST(LobeForms, FkubTFormKeepsTheTarget) {
-  const Errors e = kub_errors();
+  const Errors e = cubic_errors(fcomb::Model::f_kub);
   std::printf("F_KUB library (u): %.3g, t form with n folded: %.3g\n", e.library, e.folded);
   EXPECT_LE(e.library, kTarget);
   EXPECT_LE(e.folded, kTarget);
+}
+
+TEST(LobeForms, Fkub2TFormKeepsTheTarget) {
+  const Errors e = cubic_errors(fcomb::Model::f_kub2);
+  std::printf("F_KUB2 library (u): %.3g, t form with n folded: %.3g\n", e.library, e.folded);
+  EXPECT_LE(e.library, kTarget);
+  EXPECT_LE(e.folded, kTarget);
+}
+
+// The c form (the paper's way of writing its cubics) cancels next to c = 1: the bench times it as a probe, and
+// this is why it is one. Its error grows with n; below n = 16 it is still small.
+TEST(LobeForms, CubicCFormLosesTheTargetAtLargeN) {
+  for (fcomb::Model m : {fcomb::Model::f_kub, fcomb::Model::f_kub2}) {
+    const Errors e = cubic_errors(m);
+    std::printf("%s c form: %.3g over n in [1, 10000], %.3g for n <= 16\n", fcomb::to_string(m).data(), e.c_form,
+                e.c_form_small_n);
+    EXPECT_GT(e.c_form, 1e3 * kTarget);
+    EXPECT_LT(e.c_form_small_n, 1e2 * kTarget);
+  }
 }
 
 TEST(LobeForms, FcombTFoldedKeepsTheTarget) {

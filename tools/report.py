@@ -225,10 +225,34 @@ def floor_sentence(bench):
     if "fullscreen" in pow_ms and "teapot" in pow_ms and pow_ms["fullscreen"][1:] == pow_ms["teapot"][1:]:
         (f, w, h), (t, _, _) = pow_ms["fullscreen"], pow_ms["teapot"]
         size = (f" With pow, the full-screen pass shades every one of its {w}x{h} pixels in {f:.1f} ms and the Teapot "
-                f"takes {t:.1f} ms at the same size while covering only part of the frame. What each pass is made of "
-                "(clear and store of the targets, geometry and rasterisation, shading, the lobe, read-back) is "
-                "measured by `fcomb bench`'s fragment breakdown: docs/lavapipe-costs.md, Finding 5.")
-    return "; ".join(parts) + "." + size
+                f"takes {t:.1f} ms at the same size while covering only part of the frame.")
+    return "; ".join(parts) + "." + size + " " + breakdown_sentence(bench)
+
+
+def breakdown_sentence(bench):
+    """What each fragment pass is made of, from bench.json's fragment_breakdown rows (fcomb bench, since issue 14
+    item 3): the shares of pow's pass as differences of the parts' median ratios."""
+    rows = {(r["scene"], r["part"]): r["ratio_to_pow"]["median"] for r in bench.get("fragment_breakdown", [])}
+    parts = ["clear", "flat", "no_specular", "pow"]
+    scenes = [s for s in ("fullscreen", "teapot") if all((s, p) in rows for p in parts)]
+    if not scenes:
+        return ("This bench.json has no fragment breakdown (an older `fcomb bench`); docs/lavapipe-costs.md, Finding 5, "
+                "takes lavapipe's passes apart.")
+    out = []
+    for s in scenes:
+        r = {p: rows[(s, p)] for p in parts}
+        text = (f"in the {s} scene, clearing and storing the targets with no draws takes {r['clear']:.2f} of pow's pass, "
+                f"the draws with a constant-colour fragment add {r['flat'] - r['clear']:.2f}, the shading without the "
+                f"lobe {r['no_specular'] - r['flat']:.2f} and pow's lobe {r['pow'] - r['no_specular']:.2f}")
+        extra = [f"{label}: {rows[(s, p)]:.2f}" for p, label in (("pow_rgba16f", "pow's pass into an RGBA16F target"),
+                                                                  ("pow_msaa4", "with 4x MSAA"),
+                                                                  ("readback_copy", "the read-back copy after it"))
+                 if (s, p) in rows]
+        if extra:
+            text += " (" + "; ".join(extra) + ")"
+        out.append(text)
+    return ("What the passes are made of (`fcomb bench`'s fragment breakdown, differences of median ratios to pow's "
+            "pass in the same repetitions): " + "; ".join(out) + ".")
 
 
 def markdown(rows, fronts, conform, bench, analyze):

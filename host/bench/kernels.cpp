@@ -14,13 +14,18 @@ namespace {
 struct Formulation {
   std::string_view name, of, label, note;
   int model_id;
-  bool probe = false;  // not the row's function (part of it put back to a builtin): no error of its own is claimed
+  // Not the row's function (part of it put back to a builtin), or its function in a spelling that loses float32
+  // accuracy (the c forms): no error of its own is claimed.
+  bool probe = false;
 };
 // clang-format off
 constexpr Formulation kFormulations[] = {
     {"fast_pow_builtin_exp2", "fast_pow", "fast pow (builtin exp2, probe)", "a probe: the fitted log2, the builtin exp2 (not fast_pow's error)", 128, true},
     {"fast_pow_builtin_log2", "fast_pow", "fast pow (builtin log2, probe)", "a probe: the builtin log2, the fitted exp2 (not fast_pow's error)", 129, true},
     {"f_kub_t",       "f_kub",  "F_KUB (t, n folded)",       "b0 + t (n b1 + t (n^2 b2 + t n^3 b3)), cut at u_tail / n", 130},
+    {"f_kub_c",       "f_kub",  "F_KUB (c form, unstable)",  "a probe: the cubic expanded in c, d_k ~ n^3 b_k, cancels near c = 1 (no error claimed)", 136, true},
+    {"f_kub2_t",      "f_kub2", "F_KUB2 (t, n folded)",      "as f_kub_t, on F_KUB2's block",                     135},
+    {"f_kub2_c",      "f_kub2", "F_KUB2 (c form, unstable)", "a probe: as f_kub_c on F_KUB2's block, the paper's form (no error claimed)", 137, true},
     {"f_kv_folded",   "f_kv",   "F_KV (0.786 n folded)",     "c (1 - k (1 - c)), k = 0.786 n per material",       131},
     {"spherical_gaussian_exp2", "spherical_gaussian", "sph. Gaussian (exp2)", "exp2(m (1 - c)), m = -n log2(e) per material", 132},
     {"f_comb_branch", "f_comb", "F_COMB (branch)",           "if epicenter F_KV else F_KUB2 (the paper's form)",  101},

@@ -35,6 +35,9 @@
 #define FCOMB_BENCH_SPHERICAL_GAUSSIAN_EXP2 132  // exp2(-n log2(e) t), the scale folded
 #define FCOMB_BENCH_F_COMB_T_FOLDED 133        // F_COMB's c q(u) in t, n folded into q's coefficients
 #define FCOMB_BENCH_F_COMB_MINIMAX_PP_ONE_SEGMENT 134  // a probe: the per-pixel block from the n >= 3 segment alone
+#define FCOMB_BENCH_F_KUB2_T 135               // F_KUB2 in t, n folded: fcomb_f_kub_t on F_KUB2's block
+#define FCOMB_BENCH_F_KUB_C 136                // F_KUB's cubic expanded in c (lobe_forms.glsl): cancels near c = 1
+#define FCOMB_BENCH_F_KUB2_C 137               // F_KUB2's cubic expanded in c, the paper's form: cancels likewise
 #define FCOMB_BENCH_F_PIECES 110          // fcomb_f_pieces on the block copied once per invocation (selects)
 #define FCOMB_BENCH_F_PIECES_INDEXED 111  // fcomb_f_pieces_at with coeff[i] loaded from the buffer (computed index)
 
@@ -65,6 +68,9 @@ float fcomb_bench_model(int model, float c, FcombLobe lobe) {
     case FCOMB_BENCH_FAST_POW_BUILTIN_EXP2: return fcomb_fast_pow_builtin_exp2(c, lobe.shape.x);
     case FCOMB_BENCH_FAST_POW_BUILTIN_LOG2: return fcomb_fast_pow_builtin_log2(c, lobe.shape.x);
     case FCOMB_BENCH_F_KUB_T: return fcomb_f_kub_t(c, lobe);
+    case FCOMB_BENCH_F_KUB2_T: return fcomb_f_kub_t(c, lobe);  // the same cubic lobe, min 1 included
+    case FCOMB_BENCH_F_KUB_C: return fcomb_cubic_c_form(c, lobe);
+    case FCOMB_BENCH_F_KUB2_C: return fcomb_cubic_c_form(c, lobe);
     case FCOMB_BENCH_F_COMB_T_FOLDED: return fcomb_f_comb_t_folded(c, lobe);
     case FCOMB_BENCH_F_KV_FOLDED: return fcomb_f_kv_folded(c, lobe.shape.x);
     case FCOMB_BENCH_SPHERICAL_GAUSSIAN_EXP2: return fcomb_spherical_gaussian_exp2(c, lobe.shape.x);

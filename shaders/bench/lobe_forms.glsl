@@ -1,8 +1,8 @@
 #ifndef FCOMB_BENCH_LOBE_FORMS_GLSL
 #define FCOMB_BENCH_LOBE_FORMS_GLSL
-// Other formulations of F_KUB, F_COMB, F_KV and the spherical Gaussian than the library's, for the benchmark (issue 14
-// item 2): the same function in exact arithmetic, with n folded into per-material constants so that n and the
-// multiply u = n t leave the per-evaluation work. The constants are made from the library's block in the shader;
+// Other formulations of F_KUB, F_KUB2, F_COMB, F_KV and the spherical Gaussian than the library's, for the benchmark
+// (issue 14 item 2): the same function in exact arithmetic, with n folded into per-material constants so that n and
+// the multiply u = n t leave the per-evaluation work, and the cubics expanded in c (the paper's way, unstable). The constants are made from the library's block in the shader;
 // the block is uniform in the throughput kernel, so LLVM makes them once per invocation and the timing is of the
 // evaluation alone (an engine would make them on the host). Float32 error of each against the double formula:
 // tests/lobe_forms_test.cpp. Not part of the library.
@@ -22,6 +22,26 @@ float fcomb_f_kub_t(float c, FcombLobe lobe) {
   t = t < 0.0 ? 0.0 : t;  // c > 1: the peak; NaN fails t < t_tail below, so 0
   float p = a.x + t * (a.y + t * (a.z + t * a.w));
   return min(t < t_tail ? max(p, 0.0) : 0.0, 1.0);
+}
+
+// The cubic lobe (F_KUB's, F_KUB2's) expanded in c, as the paper writes its cubics: with u = n (1 - c),
+// p = d0 + c (d1 + c (d2 + c d3)), d0 = b0 + n b1 + n^2 b2 + n^3 b3, d1 = -(n b1 + 2 n^2 b2 + 3 n^3 b3),
+// d2 = n^2 b2 + 3 n^3 b3, d3 = -n^3 b3; cut where c <= 1 - u_tail / n. The d_k grow like n^3 b3 and cancel next to
+// c = 1, where the lobe is largest, so float32 loses about log2(n^3 |b3|) bits there (tests/lobe_forms_test.cpp
+// measures it): timed to see what the instability would buy. Cost: 1 min, 3 mad, 1 max, 1 cmp, 1 select, 1 min.
+float fcomb_cubic_c_form(float c, FcombLobe lobe) {
+  float n = lobe.shape.x;
+  vec4 b = lobe.cubic;
+  float n2 = n * n;
+  float n3 = n2 * n;
+  float d0 = b.x + b.y * n + b.z * n2 + b.w * n3;
+  float d1 = -(b.y * n + 2.0 * b.z * n2 + 3.0 * b.w * n3);
+  float d2 = b.z * n2 + 3.0 * b.w * n3;
+  float d3 = -b.w * n3;
+  float c_tail = 1.0 - lobe.shape.y / n;
+  c = min(c, 1.0);  // c > 1: the peak, u = 0; NaN fails c > c_tail below, so 0
+  float p = d0 + c * (d1 + c * (d2 + c * d3));
+  return min(c > c_tail ? max(p, 0.0) : 0.0, 1.0);
 }
 
 // F_COMB's c q(u) in t: q0 + u (q1 + u q2) = q0 + t (n q1 + t n^2 q2), the head's -0.786 u = -0.786 n t; the
