@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <fmt/format.h>
 #include <tiny_gltf.h>
 
 #include "render/input_error.hpp"
+#include "render/texture_decode.hpp"
 
 namespace fcomb::render {
 namespace {
@@ -103,8 +105,8 @@ uint32_t MaterialTextureReader::texture(int index, const std::string& what) {
     if (!g.uri.empty() && g.uri.rfind("data:", 0) != 0) name += " '" + g.uri + "'";
     // The decode callback (texture_decode.hpp) filled every image it could read; an empty one is an external file
     // tinygltf could not read (missing, unreadable, or refused by the folder jail).
-    if (g.image.empty() || g.component != 4 || g.bits != 8 ||
-        g.image.size() != static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height) * 4) {
+    if (g.image.empty() || g.component != 4 || (g.bits != 8 && g.bits != 16) ||
+        g.image.size() != static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height) * 4 * (g.bits / 8)) {
       throw InputError(
           fmt::format("{}: {} could not be read (missing file, unreadable, or outside the scene's "
                       "folder)",
@@ -114,7 +116,13 @@ uint32_t MaterialTextureReader::texture(int index, const std::string& what) {
     img.name = name;
     img.width = static_cast<uint32_t>(g.width);
     img.height = static_cast<uint32_t>(g.height);
-    img.rgba = g.image;
+    if (g.bits == 16) {
+      img.rgba16.resize(g.image.size() / 2);
+      std::memcpy(img.rgba16.data(), g.image.data(), g.image.size());
+      img.rgba = to_8_bits(img.rgba16);
+    } else {
+      img.rgba = g.image;
+    }
     out.image = static_cast<uint32_t>(scene_.images.size());
     scene_.images.push_back(std::move(img));
     images_[t.source] = out.image;

@@ -95,7 +95,7 @@ GpuTextures::GpuTextures(const vk::Device& device, const Scene& scene) : device_
     }
   }
   for (const Sampler& s : scene.samplers) samplers_.push_back(std::make_unique<vk::Sampler>(device, sampler_desc(s)));
-  TextureImage white{"white", 1, 1, {255, 255, 255, 255}};
+  TextureImage white{"white", 1, 1, {255, 255, 255, 255}, {}};
   white_ = upload(device, VK_FORMAT_R8G8B8A8_UNORM, 1, 1, make_mip_chain(white, false));
   white_sampler_ = std::make_unique<vk::Sampler>(device, vk::SamplerDesc{});
   // Every image a material uses, in the colour space of its slot, uploaded now (not on first draw).
@@ -106,8 +106,14 @@ const vk::Image& GpuTextures::image(uint32_t scene_image, bool srgb) {
   auto& slot = images_[{scene_image, srgb}];
   if (!slot) {
     const TextureImage& img = scene_.images[scene_image];
-    const MipChain chain = make_mip_chain(img, srgb);
-    slot = upload(device_, srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, img.width, img.height, chain);
+    // A 16-bit image in a linear slot keeps its 16 bits where the device filters R16G16B16A16_UNORM (Vulkan
+    // requires it for sampled images, not for linear filtering); the sRGB slots have no 16-bit format.
+    const bool wide = !srgb && !img.rgba16.empty() &&
+                      vk::supports_optimal_features(device_, VK_FORMAT_R16G16B16A16_UNORM, kSampledFeatures);
+    const MipChain chain = wide ? make_mip_chain16(img) : make_mip_chain(img, srgb);
+    const VkFormat format =
+        wide ? VK_FORMAT_R16G16B16A16_UNORM : (srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM);
+    slot = upload(device_, format, img.width, img.height, chain);
     bytes_ += chain.bytes.size();
   }
   return *slot;

@@ -1,5 +1,7 @@
 #include "render/render_report.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "fcomb/vk/physical_device.hpp"
@@ -42,6 +44,8 @@ nlohmann::json scene_json(const Scene& scene) {
           {"materials", scene.materials.size()},
           {"textures", scene.textures.size()},
           {"images", scene.images.size()},
+          {"images_16_bit", std::count_if(scene.images.begin(), scene.images.end(),
+                                          [](const TextureImage& i) { return !i.rgba16.empty(); })},
           {"samplers", scene.samplers.size()},
           {"bounds", {{"min", vec3(scene.bounds.min)}, {"max", vec3(scene.bounds.max)}}},
           {"skipped_primitives", skipped},

@@ -104,6 +104,10 @@ struct TextureImage {
   uint32_t width = 0;
   uint32_t height = 0;
   std::vector<uint8_t> rgba;
+  // 16-bit sources only: the full-precision RGBA, which the linear slots (metallic-roughness, normal, occlusion)
+  // upload as R16G16B16A16_UNORM; `rgba` then holds its rounding to 8 bits, for the sRGB slots (Vulkan has no
+  // 16-bit sRGB format) and where the device cannot filter 16-bit UNORM.
+  std::vector<uint16_t> rgba16;
 };
 
 struct Texture {

@@ -57,6 +57,23 @@ std::string flat(std::string s) {
   return s.empty() ? "decoder failed" : s;
 }
 
+// 1 to 4 channels to RGBA: grey replicated, alpha `opaque` when absent.
+template <typename T>
+std::vector<T> to_rgba(const std::vector<T>& raw, uint32_t channels, T opaque) {
+  const std::size_t pixels = raw.size() / channels;
+  std::vector<T> out(pixels * 4);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    const T* s = &raw[i * channels];
+    T* d = &out[i * 4];
+    const bool grey = channels <= 2;
+    d[0] = s[0];
+    d[1] = grey ? s[0] : s[1];
+    d[2] = grey ? s[0] : s[2];
+    d[3] = channels == 2 ? s[1] : (channels == 4 ? s[3] : opaque);
+  }
+  return out;
+}
+
 std::string image_name(const tinygltf::Image& image, int index) {
   std::string n = fmt::format("image {}", index);
   if (!image.uri.empty() && image.uri.rfind("data:", 0) != 0) return n + " '" + image.uri + "'";
@@ -90,30 +107,39 @@ TextureImage decode_image_bytes(const unsigned char* bytes, std::size_t size, co
     throw InputError(fmt::format("{}: {}x{} exceeds the limit of {} pixels per side", name, w, h, kMaxTextureSide));
   }
   const uint64_t pixels = uint64_t{w} * h;
-  if (pixels > budget) {
-    throw InputError(fmt::format("{}: {}x{} exceeds the scene's remaining texture budget ({} of {} pixels left)", name,
-                                 w, h, budget, kMaxTexturePixels));
+  const bool wide = spec.format.basetype == OIIO::TypeDesc::UINT16;
+  const uint64_t cost = pixels * (wide ? 3 : 1);  // a 16-bit image is kept twice: RGBA16 and its RGBA8 rounding
+  if (cost > budget) {
+    throw InputError(fmt::format("{}: {}x{}{} exceeds the scene's remaining texture budget ({} of {} pixels left)",
+                                 name, w, h, wide ? " (16-bit, counted 3 times)" : "", budget, kMaxTexturePixels));
   }
-  budget -= pixels;
+  budget -= cost;
   const auto channels = static_cast<uint32_t>(spec.nchannels);
-  std::vector<uint8_t> raw(pixels * channels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data())) {
-    throw InputError(fmt::format("{}: cannot decode: {}", name, flat(in->geterror())));
-  }
   TextureImage out;
   out.name = name;
   out.width = w;
   out.height = h;
-  out.rgba.resize(pixels * 4);
-  for (uint64_t i = 0; i < pixels; ++i) {
-    const uint8_t* s = &raw[i * channels];
-    uint8_t* d = &out.rgba[i * 4];
-    const bool grey = channels <= 2;
-    d[0] = s[0];
-    d[1] = grey ? s[0] : s[1];
-    d[2] = grey ? s[0] : s[2];
-    d[3] = channels == 2 ? s[1] : (channels == 4 ? s[3] : 255);
+  // A 16-bit PNG keeps its 16 bits (a roughness texture's precision is n's); JPEG and 8-bit PNGs are 8-bit.
+  if (wide) {
+    std::vector<uint16_t> raw(pixels * channels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT16, raw.data())) {
+      throw InputError(fmt::format("{}: cannot decode: {}", name, flat(in->geterror())));
+    }
+    out.rgba16 = to_rgba(raw, channels, uint16_t{65535});
+    out.rgba = to_8_bits(out.rgba16);
+    return out;
   }
+  std::vector<uint8_t> raw(pixels * channels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data())) {
+    throw InputError(fmt::format("{}: cannot decode: {}", name, flat(in->geterror())));
+  }
+  out.rgba = to_rgba(raw, channels, uint8_t{255});
+  return out;
+}
+
+std::vector<uint8_t> to_8_bits(const std::vector<uint16_t>& v) {
+  std::vector<uint8_t> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = static_cast<uint8_t>((uint32_t{v[i]} * 255u + 32767u) / 65535u);
   return out;
 }
 
@@ -140,9 +166,16 @@ bool decode_gltf_image(tinygltf::Image* image, int index, std::string* err, std:
     image->width = static_cast<int>(decoded.width);
     image->height = static_cast<int>(decoded.height);
     image->component = 4;
-    image->bits = 8;
-    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-    image->image = std::move(decoded.rgba);
+    if (decoded.rgba16.empty()) {
+      image->bits = 8;
+      image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+      image->image = std::move(decoded.rgba);
+    } else {
+      image->bits = 16;
+      image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+      image->image.resize(decoded.rgba16.size() * 2);
+      std::memcpy(image->image.data(), decoded.rgba16.data(), image->image.size());  // little-endian hosts
+    }
     return true;
   } catch (const InputError& e) {
     if (err) *err += e.what();

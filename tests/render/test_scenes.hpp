@@ -57,6 +57,8 @@ struct TestImage {
   void set(uint32_t x, uint32_t y, std::array<uint8_t, 4> c);
 };
 std::vector<uint8_t> encode_png(const TestImage& image);
+// A 16-bit RGBA PNG of width x height channels (rgba16: 4 per pixel, rows top to bottom).
+std::vector<uint8_t> encode_png16(uint32_t width, uint32_t height, const std::vector<uint16_t>& rgba16);
 // A PNG whose header claims width x height followed by a few bytes of image data (for the size limit's test).
 std::vector<uint8_t> png_header_only(uint32_t width, uint32_t height);
 
@@ -74,6 +76,7 @@ struct QuadTexture {
   std::optional<int> transform_tex_coord{};    // the extension's texCoord override
   int tex_coord = 0;                           // textureInfo.texCoord
   double scale = 1.0;                          // normalTexture.scale, occlusionTexture.strength
+  std::optional<std::vector<uint8_t>> png{};   // these PNG bytes instead of encode_png(image)
 };
 
 // A 2 x 2 quad in the z = 0 plane facing +Z (uv (0, 0) at its top-left corner, (1, 1) at the bottom-right), camera

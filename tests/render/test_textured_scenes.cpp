@@ -34,11 +34,11 @@ void chunk(std::vector<uint8_t>& png, const char* type, const std::vector<uint8_
   put_be32(png, crc32(body.data(), body.size()) ^ 0xffffffffu);
 }
 
-std::vector<uint8_t> ihdr(uint32_t w, uint32_t h) {
+std::vector<uint8_t> ihdr(uint32_t w, uint32_t h, uint8_t bits = 8) {
   std::vector<uint8_t> d;
   put_be32(d, w);
   put_be32(d, h);
-  d.insert(d.end(), {8, 6, 0, 0, 0});  // 8-bit RGBA, deflate, no filter method variants, no interlace
+  d.insert(d.end(), {bits, 6, 0, 0, 0});  // RGBA of `bits` per channel, deflate, no filter variants, no interlace
   return d;
 }
 
@@ -58,25 +58,8 @@ std::string base64(const std::vector<uint8_t>& data) {
   return out;
 }
 
-}  // namespace
-
-TestImage TestImage::solid(uint32_t w, uint32_t h, std::array<uint8_t, 4> c) {
-  TestImage img{w, h, {}};
-  for (uint32_t i = 0; i < w * h; ++i) img.rgba.insert(img.rgba.end(), c.begin(), c.end());
-  return img;
-}
-
-void TestImage::set(uint32_t x, uint32_t y, std::array<uint8_t, 4> c) {
-  std::memcpy(&rgba[(std::size_t{y} * width + x) * 4], c.data(), 4);
-}
-
-std::vector<uint8_t> encode_png(const TestImage& image) {
-  // Scanlines with filter byte 0, in zlib stored blocks (at most 65535 bytes each) and the Adler-32 trailer.
-  std::vector<uint8_t> raw;
-  for (uint32_t y = 0; y < image.height; ++y) {
-    raw.push_back(0);
-    append(raw, &image.rgba[std::size_t{y} * image.width * 4], std::size_t{image.width} * 4);
-  }
+// Scanlines (each with filter byte 0) in zlib stored blocks (at most 65535 bytes each) with the Adler-32 trailer.
+std::vector<uint8_t> png_of_scanlines(uint32_t width, uint32_t height, uint8_t bits, const std::vector<uint8_t>& raw) {
   std::vector<uint8_t> z = {0x78, 0x01};
   for (std::size_t i = 0; i < raw.size() || i == 0; i += 65535) {
     const std::size_t n = std::min<std::size_t>(65535, raw.size() - i);
@@ -95,10 +78,44 @@ std::vector<uint8_t> encode_png(const TestImage& image) {
   }
   put_be32(z, (b << 16) | a);
   std::vector<uint8_t> png(kSignature, kSignature + 8);
-  chunk(png, "IHDR", ihdr(image.width, image.height));
+  chunk(png, "IHDR", ihdr(width, height, bits));
   chunk(png, "IDAT", z);
   chunk(png, "IEND", {});
   return png;
+}
+
+}  // namespace
+
+TestImage TestImage::solid(uint32_t w, uint32_t h, std::array<uint8_t, 4> c) {
+  TestImage img{w, h, {}};
+  for (uint32_t i = 0; i < w * h; ++i) img.rgba.insert(img.rgba.end(), c.begin(), c.end());
+  return img;
+}
+
+void TestImage::set(uint32_t x, uint32_t y, std::array<uint8_t, 4> c) {
+  std::memcpy(&rgba[(std::size_t{y} * width + x) * 4], c.data(), 4);
+}
+
+std::vector<uint8_t> encode_png(const TestImage& image) {
+  std::vector<uint8_t> raw;
+  for (uint32_t y = 0; y < image.height; ++y) {
+    raw.push_back(0);
+    append(raw, &image.rgba[std::size_t{y} * image.width * 4], std::size_t{image.width} * 4);
+  }
+  return png_of_scanlines(image.width, image.height, 8, raw);
+}
+
+std::vector<uint8_t> encode_png16(uint32_t width, uint32_t height, const std::vector<uint16_t>& rgba16) {
+  std::vector<uint8_t> raw;
+  for (uint32_t y = 0; y < height; ++y) {
+    raw.push_back(0);
+    for (uint32_t i = 0; i < width * 4; ++i) {
+      const uint16_t v = rgba16[std::size_t{y} * width * 4 + i];
+      raw.push_back(static_cast<uint8_t>(v >> 8));  // PNG samples are big-endian
+      raw.push_back(static_cast<uint8_t>(v & 0xff));
+    }
+  }
+  return png_of_scanlines(width, height, 16, raw);
 }
 
 std::vector<uint8_t> png_header_only(uint32_t width, uint32_t height) {
@@ -190,7 +207,7 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
   json images = json::array(), textures = json::array(), samplers = json::array();
   bool transform_used = false;
   auto texture = [&](const QuadTexture& t) {
-    const std::vector<uint8_t> png = encode_png(t.image);
+    const std::vector<uint8_t> png = t.png ? *t.png : encode_png(t.image);
     json image;
     if (d.source == ImageSource::data_uri) {
       image["uri"] = "data:image/png;base64," + base64(png);

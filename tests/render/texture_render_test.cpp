@@ -3,6 +3,7 @@
 // back-face culling, image sources and limits, and a real textured asset (the shared Cube) when it is present.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include "render/gpu_textures.hpp"
@@ -119,6 +120,40 @@ TEST_F(TextureRenderTest, UniformRoughnessTextureMatchesTheFactor) {
   EXPECT_FALSE(fc.plan.per_pixel_n[0]);
   ASSERT_EQ(fc.plan.warnings.size(), 1u);
   EXPECT_NE(fc.plan.warnings[0].find("no per-pixel form"), std::string::npos);
+}
+
+// A 16-bit roughness texture keeps its 16 bits (R16G16B16A16_UNORM): texel 29683 is r = 0.45293, half an 8-bit code
+// from both neighbours, and must shade as roughnessFactor 0.45293 does; its 8-bit rounding (115, r = 0.45098)
+// shades measurably differently (n 46.35 against 45.52), which is what the 8-bit path gave.
+TEST_F(TextureRenderTest, SixteenBitRoughnessKeepsItsPrecision) {
+  constexpr uint16_t kTexel = 29683;
+  QuadSceneDesc plain;
+  plain.base_color = {0.0, 0.0, 0.0, 1.0};
+  plain.roughness = kTexel / 65535.0;
+  plain.subdivisions = 8;
+  QuadSceneDesc wide = plain;
+  wide.roughness = 1.0;
+  std::vector<uint16_t> texels;
+  for (int i = 0; i < 16; ++i) texels.insert(texels.end(), {0, kTexel, 0, 65535});
+  wide.metallic_roughness_texture = QuadTexture{TestImage::solid(1, 1, {0, 0, 0, 0})};
+  wide.metallic_roughness_texture->png = encode_png16(4, 4, texels);
+  QuadSceneDesc narrow = wide;
+  narrow.metallic_roughness_texture = QuadTexture{TestImage::solid(4, 4, {0, 115, 0, 255})};
+  const Scene a = load_quad(plain, "plain.gltf");
+  const Scene b = load_quad(wide, "wide.gltf");
+  const Scene c = load_quad(narrow, "narrow.gltf");
+  ASSERT_EQ(b.images.size(), 1u);
+  ASSERT_EQ(b.images[0].rgba16.size(), 64u);
+  EXPECT_EQ(b.images[0].rgba16[1], kTexel);
+  EXPECT_EQ(b.images[0].rgba[1], 115);  // the 8-bit rounding kept for sRGB slots
+  EXPECT_EQ(scene_json(b)["images_16_bit"], 1);
+  const FloatImage ia = draw(a);
+  EXPECT_GT(brightest(ia).value, 0.5);
+  const Rendered rb = render(b, "blinn_phong", kSize, VK_SAMPLE_COUNT_1_BIT);
+  ASSERT_TRUE(rb.plan.per_pixel_n[0]);
+  const double wide_diff = max_abs_diff(ia, rb.image), narrow_diff = max_abs_diff(ia, draw(c));
+  EXPECT_LT(wide_diff, 5e-4);
+  EXPECT_GT(narrow_diff, 4 * wide_diff + 1e-3) << "the 8-bit texel should differ; wide " << wide_diff;
 }
 
 // Left half smooth, right half rough: the highlight (centred, light and camera on the axis) reaches further into
@@ -508,7 +543,7 @@ TEST_F(TextureLoadTest, OversizedImageIsRefusedFromItsHeader) {
 }
 
 TEST(TextureMips, ChainAveragesInLinearLightForSrgb) {
-  TextureImage img{"checker", 4, 2, {}};
+  TextureImage img{"checker", 4, 2, {}, {}};
   for (int i = 0; i < 8; ++i) {
     const uint8_t v = (i % 2) ? 255 : 0;
     img.rgba.insert(img.rgba.end(), {v, v, v, 255});
@@ -522,6 +557,31 @@ TEST(TextureMips, ChainAveragesInLinearLightForSrgb) {
   EXPECT_EQ(srgb.bytes[srgb.offsets[1]], 188);
   EXPECT_EQ(srgb.bytes[srgb.offsets[1] + 3], 255);
   EXPECT_EQ(srgb.bytes.size(), 4u * (8 + 2 + 1));
+}
+
+TEST_F(TextureLoadTest, SixteenBitPngDecodesToBothDepths) {
+  const std::vector<uint16_t> texels = {0, 257, 32767, 65535, 65535, 129, 1, 0};
+  const std::vector<uint8_t> png = encode_png16(2, 1, texels);
+  uint64_t budget = 5;  // 2 pixels, counted 3 times
+  EXPECT_THROW((void)decode_image_bytes(png.data(), png.size(), "x", budget), InputError);
+  budget = 6;
+  const TextureImage img = decode_image_bytes(png.data(), png.size(), "x", budget);
+  EXPECT_EQ(budget, 0u);
+  EXPECT_EQ(img.rgba16, texels);
+  EXPECT_EQ(img.rgba, (std::vector<uint8_t>{0, 1, 127, 255, 255, 1, 0, 0}));  // round(v * 255 / 65535)
+  const MipChain chain = make_mip_chain16(img);
+  ASSERT_EQ(chain.levels, 2u);
+  ASSERT_EQ(chain.bytes.size(), 2u * 4 * (2 + 1));
+  uint16_t level1[4];
+  std::memcpy(level1, chain.bytes.data() + chain.offsets[1], sizeof(level1));
+  EXPECT_EQ(level1[0], 32768);  // (0 + 65535) / 2, rounded half up
+  EXPECT_EQ(level1[1], 193);    // (257 + 129) / 2
+  EXPECT_EQ(level1[2], 16384);
+  EXPECT_EQ(level1[3], 32768);
+  // An 8-bit PNG has no 16-bit copy.
+  const std::vector<uint8_t> png8 = encode_png(checker().image);
+  budget = 16;
+  EXPECT_TRUE(decode_image_bytes(png8.data(), png8.size(), "y", budget).rgba16.empty());
 }
 
 TEST(TextureSamplers, GltfSamplerStateMapsToVulkan) {

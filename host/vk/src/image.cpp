@@ -101,9 +101,10 @@ uint32_t texel_size(VkFormat format) {
     case VK_FORMAT_B8G8R8A8_UNORM:
     case VK_FORMAT_B8G8R8A8_SRGB:
     case VK_FORMAT_R32_SFLOAT: return 4;
-    case VK_FORMAT_R16G16B16A16_SFLOAT: return 8;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+    case VK_FORMAT_R16G16B16A16_UNORM: return 8;
     case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
-    default: throw Error("texel_size: format " + std::to_string(format) + " is not a readback format");
+    default: throw Error("texel_size: format " + std::to_string(format) + " is not one fcomb reads back or uploads");
   }
 }
 
