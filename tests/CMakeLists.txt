@@ -79,8 +79,9 @@ add_test(NAME lavapipe_jit_doc COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/too
 # The renderer's fragment shaders on lavapipe (docs/lavapipe-costs.md, Finding 5): their JIT counts are the
 # committed ones (same driver, within 10 %), so the doc's reading of why the cubics cost more in a render holds.
 add_test(NAME lavapipe_jit_fragment COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/lavapipe_jit.py fragment
-         $<TARGET_FILE:fcomb> --scene ${PROJECT_SOURCE_DIR}/assets/teapot.gltf --model blinn_phong --model f_kub2
-         --model f_comb_minimax --against ${PROJECT_SOURCE_DIR}/report/data/lavapipe_jit_fragment.json)
+         $<TARGET_FILE:fcomb> --scene ${PROJECT_SOURCE_DIR}/assets/teapot.gltf --model blinn_phong --model fast_pow
+         --model schlick --model spherical_gaussian --model f_kv --model f_kub --model f_kub2 --model f_comb
+         --model f_comb_fit --model f_comb_minimax --against ${PROJECT_SOURCE_DIR}/report/data/lavapipe_jit_fragment.json)
 set_tests_properties(lavapipe_jit_fragment PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan
                      SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME lavapipe_jit_fragment_doc COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/lavapipe_jit.py table

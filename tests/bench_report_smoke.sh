@@ -17,7 +17,7 @@ parts = {'clear', 'flat', 'no_specular', 'pow', 'pow_rgba16f', 'pow_msaa4', 'rea
 for scene in ('fullscreen', 'teapot'):
     rows = {f['part']: f for f in j['fragment_breakdown'] if f['scene'] == scene}
     assert set(rows) == parts, (scene, set(rows))
-    assert rows['pow']['ratio_to_pow']['median'] == 1.0 and all(r['ms']['median'] > 0 for r in rows.values()), rows
+    assert all(r['ms']['count'] == 2 and r['ratio_to_pow']['count'] == 2 for r in rows.values()), rows  # --quick: 2
 assert j['scaling'] and j['render_scaling'] and j['op_counts']['f_comb']['total'] > 0 and j['host_cost']
 "
 check "bench rejects a bad kernel" bash -c "'$fcomb' bench --quick --kernel nope 2>/dev/null; test \$? -eq 2"

@@ -180,7 +180,7 @@ TEST(LobeForms, Fkub2TFormKeepsTheTarget) {
 }
 
 // The c form (the paper's way of writing its cubics) cancels next to c = 1: the bench times it as a probe, and
-// this is why it is one. Its error grows with n; below n = 16 it is still small.
+// this is why it is one. Its error grows with n; it misses the target even for n <= 16, by less there.
 TEST(LobeForms, CubicCFormLosesTheTargetAtLargeN) {
   for (fcomb::Model m : {fcomb::Model::f_kub, fcomb::Model::f_kub2}) {
     const Errors e = cubic_errors(m);
@@ -188,6 +188,7 @@ TEST(LobeForms, CubicCFormLosesTheTargetAtLargeN) {
                 e.c_form_small_n);
     EXPECT_GT(e.c_form, 1e3 * kTarget);
     EXPECT_LT(e.c_form_small_n, 1e2 * kTarget);
+    EXPECT_GT(e.c_form_small_n, kTarget);
   }
 }
 

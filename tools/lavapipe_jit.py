@@ -148,7 +148,10 @@ def fragment_objects(fcomb, scene, models, work):
     for m in models:
         found = {h: o for h, o in caches[m].items() if h not in common}
         if not found:
-            raise Skipped(f"no fragment object of its own for model {m}: this Mesa's cache is not the one read here")
+            # Every render cached code; none of it is this model's own: all the models asked for compiled to the
+            # same fragment code (or this Mesa's cache is not the one read here).
+            raise Skipped(f"no fragment object of its own for model {m} (all the models' fragment code is shared, "
+                          "or this Mesa's cache format is another)")
         out[m] = found
     return out
 
@@ -165,15 +168,15 @@ def kernel_objects(fcomb, kernel, baseline, work):
 COUNTS = ("total", "packed", "scalar", "divisions", "blends", "spills")
 
 
-def markdown(results, driver, what="kernel"):
+def markdown(results, driver, what="kernel", scene=None):
     lines = [f"| {what} | " + " | ".join(COUNTS) + " |", "|---|" + "---|" * len(COUNTS)]
     for k, s in results.items():
         lines.append(f"| `{k}` | " + " | ".join(str(s[c]) for c in COUNTS) + " |")
     if what == "kernel":
         lines += ["", f"Instructions in the JIT object of each throughput kernel (64 evaluations), {driver}."]
     else:
-        lines += ["", f"Instructions in the JIT object of the renderer's fragment shader for each model (one light, "
-                      f"one sample per pixel, the Teapot), {driver}."]
+        lines += ["", f"Instructions in the JIT object of the renderer's fragment shader for each model (`fcomb render "
+                      f"{scene} --samples 1`), {driver}."]
     return "\n".join(lines)
 
 
@@ -194,7 +197,7 @@ def table_mode(argv):
         if block_name == "jit":
             block = markdown(data["kernels"], data["driver"])
         else:
-            block = markdown(data["fragment_shaders"], data["driver"], what="model")
+            block = markdown(data["fragment_shaders"], data["driver"], what="model", scene=data["scene"])
     except (OSError, ValueError, KeyError, TypeError) as e:
         raise Refused(f"{e.__class__.__name__}: {e}")
     if BEGIN not in doc or END not in doc:
@@ -244,9 +247,11 @@ def fragment_mode(a):
     r = subprocess.run([a.fcomb, "devices"], capture_output=True, text=True)
     found = re.search(r"'([^']*llvmpipe[^']*)'.*driver \S+ \((.*)\)\s*$", r.stdout, re.M)
     driver = f"{found.group(1)}, {found.group(2)}" if found else "llvmpipe"
-    print(markdown(results, driver, what="model"))
+    scene = pathlib.Path(a.scene).name
+    print(markdown(results, driver, what="model", scene=scene))
     if a.json:
-        pathlib.Path(a.json).write_text(json.dumps({"driver": driver, "fragment_shaders": results}, indent=2) + "\n")
+        data = {"driver": driver, "scene": scene, "fragment_shaders": results}
+        pathlib.Path(a.json).write_text(json.dumps(data, indent=2) + "\n")
     return check_outcome([], results, a.against, driver, "fragment_shaders") if a.against else 0
 
 

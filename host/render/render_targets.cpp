@@ -118,6 +118,9 @@ namespace {
 TargetFormats formats_with(const vk::Device& device, VkFormat color) {
   TargetFormats f = choose_formats(device);
   if (color == VK_FORMAT_UNDEFINED) return f;
+  if (color != VK_FORMAT_R32G32B32A32_SFLOAT && color != VK_FORMAT_R16G16B16A16_SFLOAT) {
+    throw InputError(fmt::format("colour format {} is not a float target read_result reads", static_cast<int>(color)));
+  }
   if (!vk::supports_optimal_features(device, color,
                                      VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT)) {
     throw InputError(

@@ -45,8 +45,9 @@ VkSampleCountFlagBits choose_samples(const vk::Device& device, const TargetForma
 
 class RenderTargets {
  public:
-  // color_format: VK_FORMAT_UNDEFINED takes choose_formats' colour; another format (the fragment bench's target
-  // breakdown) must support colour attachment and transfer source, else InputError.
+  // color_format: VK_FORMAT_UNDEFINED takes choose_formats' colour; R32G32B32A32_SFLOAT or R16G16B16A16_SFLOAT (the
+  // fragment bench's target breakdown) must support colour attachment and transfer source; anything else is an
+  // InputError.
   RenderTargets(const vk::Device& device, uint32_t width, uint32_t height, VkSampleCountFlagBits samples,
                 VkFormat color_format = VK_FORMAT_UNDEFINED);
 

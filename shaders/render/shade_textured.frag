@@ -68,6 +68,11 @@ mat3 derivative_frame(vec3 N, vec3 p, vec2 uv) {
 
 void main() {
   RenderMaterial m = materials[pc.material];
+  // shade.frag's measurement hook (the fragment bench's flat pass): the base colour factor only, no texture read.
+  if (FCOMB_MODEL == RENDER_FLAT_FRAGMENT_ID) {
+    out_color = vec4(m.base_color.rgb, 1.0);
+    return;
+  }
   // Every texture read comes first, in uniform control flow (implicit derivatives), before any discard.
   vec4 base_texel = has(FEATURE_BASE_COLOR_TEXTURE) ? texture(base_color_texture, slot_uv(m.uv[0])) : vec4(1.0);
   float roughness_texel = has(FEATURE_ROUGHNESS_TEXTURE) ? texture(metallic_roughness_texture, slot_uv(m.uv[1])).g

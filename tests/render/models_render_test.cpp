@@ -9,6 +9,7 @@
 
 #include "render/gpu_layout.hpp"
 #include "render/image_output.hpp"
+#include "render/input_error.hpp"
 #include "render/shading_model.hpp"
 #include "render_fixture.hpp"
 
@@ -51,6 +52,30 @@ TEST_F(ModelsRenderTest, FlatPassWritesTheBaseColour) {
   }
   EXPECT_GT(covered, 500u);
   EXPECT_GT(lit_differs, covered / 2);  // the lit render is not flat: the hook is not the normal path
+}
+
+// The fragment bench's other passes are what their names say: the scene without instances draws nothing (only the
+// background), and the RGBA16F renderer renders into RGBA16F, the image pow's within one half-float ulp.
+TEST_F(ModelsRenderTest, BreakdownPassesAreWhatTheyName) {
+  const Scene scene = load(standard_sphere());
+  const Rendered full = render(scene, "blinn_phong", 64, VK_SAMPLE_COUNT_1_BIT);
+  Scene no_draws = scene;
+  no_draws.instances.clear();
+  const ShadingPlan none = plan_shading(no_draws, {});
+  Renderer empty(*device_, no_draws, 64, 64, VK_SAMPLE_COUNT_1_BIT);
+  const FloatImage cleared = empty.render(full.frame.settings, none).image;
+  for (std::size_t i = 3; i < cleared.rgba.size(); i += 4) ASSERT_EQ(cleared.rgba[i], 0.0f);  // coverage 0 everywhere
+  Renderer half(*device_, scene, 64, 64, VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_R16G16B16A16_SFLOAT);
+  EXPECT_EQ(half.targets().formats().color, VK_FORMAT_R16G16B16A16_SFLOAT);
+  const FloatImage h = half.render(full.frame.settings, full.plan).image;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < h.rgba.size(); ++i) {
+    worst =
+        std::max(worst, std::abs(double{h.rgba[i]} - full.image.rgba[i]) / std::max(1.0, double{full.image.rgba[i]}));
+  }
+  EXPECT_LE(worst, 0x1p-10);  // one half-float ulp relative (above 1) or absolute (below): the conversion may truncate
+  EXPECT_GT(max_sum(h), 0.5);
+  EXPECT_THROW(Renderer(*device_, scene, 8, 8, VK_SAMPLE_COUNT_1_BIT, VK_FORMAT_R8G8B8A8_UNORM), InputError);
 }
 
 TEST_F(ModelsRenderTest, EveryModelRendersCleanly) {

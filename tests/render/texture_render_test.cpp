@@ -249,7 +249,8 @@ TEST_F(TextureRenderTest, SecondTexcoordSetAndTheTransformsOverride) {
   d.uv1_mirrored = true;
   d.base_color_texture = checker();
   const auto top_left_is = [&](const FloatImage& img, int c) {
-    return channel(img, kLo, kLo, c) > 0.9 && channel(img, kLo, kLo, (c + 1) % 3) < 0.05;
+    return channel(img, kLo, kLo, c) > 0.9 && channel(img, kLo, kLo, (c + 1) % 3) < 0.05 &&
+           channel(img, kLo, kLo, (c + 2) % 3) < 0.05;
   };
   EXPECT_TRUE(top_left_is(draw(load_quad(d, "set0.gltf")), 0));  // red
   d.base_color_texture->tex_coord = 1;
