@@ -40,7 +40,8 @@ add_test(NAME validator_oracle
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/validator_oracle.py $<TARGET_FILE:fcomb>
                  ${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.py $<TARGET_FILE:fcomb_make_test_scenes>
                  ${PROJECT_SOURCE_DIR}/assets ${PROJECT_SOURCE_DIR}/README.md
-                 ${PROJECT_SOURCE_DIR}/.cache/gltf-validator/node_modules/gltf-validator)
+                 ${PROJECT_SOURCE_DIR}/.cache/gltf-validator/node_modules/gltf-validator
+                 --extra ${PROJECT_SOURCE_DIR}/../shared/scenes/Cube/Cube.gltf)
 set_tests_properties(validator_oracle PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS "vulkan;reliability"
                      SKIP_RETURN_CODE 77 TIMEOUT 900)
 add_test(NAME validator_oracle_classifier COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/validator_oracle.py --self-test)

@@ -2,6 +2,7 @@
 """The Khronos glTF-Validator as an oracle for fcomb's scene loader (issue 13).
 
     validator_oracle.py FCOMB MAKE_CORPUS_PY MAKE_TEST_SCENES ASSETS_DIR README VALIDATOR_PACKAGE_DIR [--break-rule]
+                        [--extra GLTF ...]
 
 Runs the validator (npm package gltf-validator, installed by tools/setup.sh into .cache/gltf-validator; never
 fetched here) and `fcomb render FILE --width 64 --height 48` over the malformed-scene corpus (make_corpus.py,
@@ -13,7 +14,8 @@ must fall in one of four classes:
     DISAGREE     anything else (also any exit but 0 and 2): the test fails
 Every rule's key phrase must appear in README.md (the reliability section lists them). Exit 0 when no file
 disagrees, 1 otherwise, 77 (ctest SKIP_RETURN_CODE) when node or the package is missing. --break-rule drops one
-rule, to show that the test fails when a rule it relies on is missing.
+rule, to show that the test fails when a rule it relies on is missing. --extra adds a scene that someone else wrote
+(the shared glTF sample Cube) when the file exists; a missing one is left out and said so.
 """
 import glob
 import json
@@ -141,6 +143,14 @@ def main(argv):
     if argv == ["--self-test"]:
         return self_test()
     args = [a for a in argv if a != "--break-rule"]
+    extra = []
+    while "--extra" in args:
+        i = args.index("--extra")
+        if i + 1 >= len(args):
+            print("validator_oracle: --extra needs a file", file=sys.stderr)
+            return 2
+        extra.append(args[i + 1])
+        del args[i : i + 2]
     if len(args) != 6:
         print(__doc__.strip().splitlines()[2], file=sys.stderr)
         return 2
@@ -167,6 +177,11 @@ def main(argv):
         files = sorted(glob.glob(os.path.join(tmp, "corpus", "scenes", "*.gl*")))
         files += sorted(glob.glob(os.path.join(tmp, "scenes", "*.gl*")))
         files += sorted(glob.glob(os.path.join(assets, "*.gltf")))
+        for e in extra:
+            if os.path.isfile(e):
+                files.append(os.path.abspath(e))
+            else:
+                print("validator_oracle: %s is not present: left out" % e)
         reports = validate_all(package, files)
         counts = {"agree": 0, "lenient": 0, "limit": 0, "DISAGREE": 0}
         for f in files:
