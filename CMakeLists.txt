@@ -24,6 +24,8 @@ add_subdirectory(shaders)
 add_subdirectory(shaders/bench)
 add_subdirectory(host/bench)
 add_subdirectory(host/view)
+# The executables, from all the libraries above.
+add_subdirectory(host/cli)
 
 if(FCOMB_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,6 @@
 # The drop-in package: the single-file GLSL builds, install rules and the CMake package config, so that an engine
 # can `find_package(fcomb CONFIG)` and `target_link_libraries(app PRIVATE fcomb::fcomb)`.
-# Included once, from the end of host/CMakeLists.txt (after fcomb_models and the fcomb executable exist, before
+# Included once, from the end of host/cli/CMakeLists.txt (after fcomb_models and the fcomb executable exist, before
 # tests/ is configured, so the tests can name the generated files). Layout and usage: docs/engine-integration.md.
 #
 # Install layout (relative to the prefix; GNUInstallDirs):

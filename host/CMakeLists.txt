@@ -61,7 +61,10 @@ add_library(fcomb_conform STATIC
 target_include_directories(fcomb_conform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcomb_conform PUBLIC fcomb_analysis fcomb::vk fcomb_embedded_spirv)
 
-# fcomb_render: glTF loading, the headless Vulkan renderer and the image comparison tools (fcomb render / compare).
+# The renderer's layers, one library per job (docs/architecture.md): scene (glTF -> Scene, no Vulkan), shading
+# (what to shade and how: plan, materials, shininess, lighting, camera; no Vulkan), image (FloatImage out: tone
+# mapping, files, heatmaps, contact sheets, metrics; no Vulkan), render (the Vulkan renderer), and under all of them
+# io (the one input-failure type, staged result files).
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 # Debian's OpenImageIO package names /usr/include/opencv4 in its target without depending on OpenCV; drop the
@@ -76,90 +79,68 @@ endforeach()
 # Global, so tests (tests/view's image diff) link this corrected target instead of finding a broken one again.
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES IMPORTED_GLOBAL TRUE)
 find_package(glm CONFIG REQUIRED)
-add_library(fcomb_render STATIC
-  render/scene_loader.cpp
-  render/gltf_json_bounds.cpp
-  render/gltf_schema_check.cpp
-  render/mesh_validation.cpp
-  render/gltf_accessor.cpp
-  render/primitive_assembly.cpp
-  render/accessor_floats.cpp
-  render/gltf_attributes.cpp
-  render/gltf_materials.cpp
-  render/texture_decode.cpp
-  render/texture_mips.cpp
-  render/gpu_textures.cpp
-  render/material_features.cpp
-  render/normal_generation.cpp
-  render/shininess_mapping.cpp
-  render/shading_model.cpp
-  render/shading_plan.cpp
-  render/camera.cpp
-  render/lighting.cpp
-  render/render_targets.cpp
-  render/gpu_scene.cpp
-  render/renderer.cpp
-  render/image_output.cpp
-  render/frame_setup.cpp
-  render/render_report.cpp
-  render/text.cpp
-  render/image_metrics.cpp
-  render/heatmap.cpp
-  render/contact_sheet.cpp
-  render/srgb_encoder.cpp
-  render/tone_mapping.cpp
-  render/compare.cpp
+
+# fcomb_io: the one input-failure base type and staged, all-or-nothing result files (every subcommand's outputs).
+add_library(fcomb_io STATIC io/output_files.cpp)
+target_include_directories(fcomb_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fcomb_io PRIVATE fmt::fmt)
+
+# fcomb_scene: glTF in, a validated Scene out (geometry, materials, decoded textures and their mips).
+add_library(fcomb_scene STATIC
+  scene/scene_loader.cpp
+  scene/gltf_json_bounds.cpp
+  scene/gltf_schema_check.cpp
+  scene/mesh_validation.cpp
+  scene/gltf_accessor.cpp
+  scene/primitive_assembly.cpp
+  scene/accessor_floats.cpp
+  scene/gltf_attributes.cpp
+  scene/gltf_materials.cpp
+  scene/texture_decode.cpp
+  scene/texture_mips.cpp
+  scene/normal_generation.cpp
 )
-target_include_directories(fcomb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# The label font (render/text.hpp): one fixed path, Debian's fonts-dejavu-core (tools/setup.sh); nothing is bundled.
+target_link_libraries(fcomb_scene PUBLIC fcomb_io glm::glm nlohmann_json::nlohmann_json
+                      PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO fmt::fmt)
+
+# fcomb_shading: a Scene and the options -> what the GPU is given (the ShadingPlan: one pipeline and coefficient block
+# per (model, n) a scene uses), the lights and the camera.
+add_library(fcomb_shading STATIC
+  shading/material_features.cpp
+  shading/shininess_mapping.cpp
+  shading/shading_model.cpp
+  shading/shading_plan.cpp
+  shading/camera.cpp
+  shading/lighting.cpp
+)
+target_link_libraries(fcomb_shading PUBLIC fcomb_scene fcomb_models fcomb_analysis glm::glm PRIVATE fmt::fmt)
+
+# fcomb_image: FloatImage out: tone mapping, encoded files, heatmaps, labelled contact sheets, image metrics.
+add_library(fcomb_image STATIC
+  image/image_output.cpp
+  image/text.cpp
+  image/image_metrics.cpp
+  image/heatmap.cpp
+  image/contact_sheet.cpp
+  image/srgb_encoder.cpp
+  image/tone_mapping.cpp
+)
+target_link_libraries(fcomb_image PUBLIC fcomb_io glm::glm PRIVATE OpenImageIO::OpenImageIO fmt::fmt)
+# The label font (image/text.hpp): one fixed path, Debian's fonts-dejavu-core (tools/setup.sh); nothing is bundled.
 set(FCOMB_LABEL_FONT /usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf CACHE FILEPATH
     "TrueType font for image labels (contact sheets, heatmap legends, the viewer's overlay)")
-set_source_files_properties(render/text.cpp PROPERTIES COMPILE_DEFINITIONS "FCOMB_LABEL_FONT=\"${FCOMB_LABEL_FONT}\"")
-target_link_libraries(fcomb_render PUBLIC fcomb_models fcomb_analysis fcomb::vk fcomb_embedded_spirv glm::glm
-                      nlohmann_json::nlohmann_json PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
-# The CLI11 options render and compare share, kept out of fcomb_render so the library has no CLI dependency.
-add_library(fcomb_render_cli STATIC render/cli_options.cpp)
-target_link_libraries(fcomb_render_cli PUBLIC fcomb_render CLI11::CLI11)
+set_source_files_properties(image/text.cpp PROPERTIES COMPILE_DEFINITIONS "FCOMB_LABEL_FONT=\"${FCOMB_LABEL_FONT}\"")
 
-# Staged, all-or-nothing result files (every subcommand's outputs); its own library so it is unit-tested.
-add_library(fcomb_outputs STATIC cli/output_files.cpp)
-target_include_directories(fcomb_outputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fcomb_outputs PRIVATE fmt::fmt)
-
-# The subcommands both executables have (devices, coeffs, conform, bench) and the front end they share: no image,
-# glTF or window library below them.
-add_library(fcomb_cli_core STATIC
-  cli/app.cpp
-  cli/cmd_coeffs.cpp
-  cli/cmd_conform.cpp
-  cli/cmd_devices.cpp
-  cli/cmd_bench.cpp
-  cli/vulkan_session.cpp
-  cli/exit_codes.cpp
+# fcomb_render: the headless Vulkan renderer (scene on the GPU, targets, pipelines, the frame) -> FloatImage.
+add_library(fcomb_render STATIC
+  render/render_targets.cpp
+  render/gpu_textures.cpp
+  render/gpu_scene.cpp
+  render/renderer.cpp
+  render/frame_setup.cpp
 )
-target_include_directories(fcomb_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fcomb_cli_core PUBLIC fcomb_analysis fcomb_conform fcomb_bench fcomb_outputs CLI11::CLI11 glm::glm)
-# bench's default --assets (the fragment scenes) is the source tree's assets/.
-target_compile_definitions(fcomb_cli_core PRIVATE FCOMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-add_executable(fcomb
-  cli/main.cpp
-  cli/cmd_analyze.cpp
-  cli/cmd_render.cpp
-  cli/cmd_compare.cpp
-  cli/render_setup.cpp
-)
-target_link_libraries(fcomb PRIVATE fcomb_cli_core fcomb_render_cli)
-# The one executable lives at build/fcomb so the README's commands stay short.
-set_target_properties(fcomb PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-
-# fcomb-core: the device checks for a bare GPU machine (tools/device-check.sh); build/fcomb-core beside fcomb.
-add_executable(fcomb-core cli/main_core.cpp)
-target_link_libraries(fcomb-core PRIVATE fcomb_cli_core)
-set_target_properties(fcomb-core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(fcomb_render PUBLIC fcomb_shading fcomb_image fcomb::vk fcomb_embedded_spirv glm::glm
+                      PRIVATE fmt::fmt)
 
 # fcomb_export and fcomb export-brdf (BRDF Explorer files; GLSL from shaders/export/, compiled at build time).
 add_subdirectory(export)
-
-# The drop-in package: single-file GLSL, install rules, fcombConfig.cmake (docs/engine-integration.md).
-include(${PROJECT_SOURCE_DIR}/cmake/fcombPackage.cmake)

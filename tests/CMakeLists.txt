@@ -23,7 +23,7 @@ gtest_discover_tests(fcomb_host_tests DISCOVERY_TIMEOUT 60)
 
 # Staged outputs: a run's result files appear together or not at all (issue 7).
 add_executable(fcomb_output_tests output_files_test.cpp)
-target_link_libraries(fcomb_output_tests PRIVATE fcomb_outputs GTest::gtest_main)
+target_link_libraries(fcomb_output_tests PRIVATE fcomb_io GTest::gtest_main)
 gtest_discover_tests(fcomb_output_tests DISCOVERY_TIMEOUT 60)
 
 # The scenes in assets/ are exactly what their generators in tools/ produce, and structurally valid glTF.
@@ -87,6 +87,10 @@ set_tests_properties(lavapipe_jit_fragment PROPERTIES ENVIRONMENT "${FCOMB_VK_TE
 add_test(NAME lavapipe_jit_fragment_doc COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/lavapipe_jit.py table
          ${PROJECT_SOURCE_DIR}/report/data/lavapipe_jit_fragment.json ${PROJECT_SOURCE_DIR}/docs/lavapipe-costs.md
          --block jit-fragment --check)
+
+# host/'s folders include only the folders below them, as docs/architecture.md's layers table says.
+add_test(NAME architecture_layers COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layers.py
+         ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/docs/architecture.md)
 
 # The command line: exit codes, one-line errors, well-formed JSON, no half-written files.
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:fcomb>)

@@ -1,4 +1,4 @@
-// StagedOutputs: a run's files appear together or not at all, and a failed run leaves the old files and no
+// io::StagedOutputs: a run's files appear together or not at all, and a failed run leaves the old files and no
 // temporaries or folders of its own behind.
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <iterator>
 #include <string>
 
-#include "cli/output_files.hpp"
+#include "io/output_files.hpp"
 
-namespace fcomb::cli {
+namespace fcomb::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -42,7 +42,7 @@ class StagedOutputsTest : public ::testing::Test {
 };
 
 TEST_F(StagedOutputsTest, NothingIsVisibleBeforeCommitAndEverythingAfter) {
-  StagedOutputs out;
+  io::StagedOutputs out;
   out.write(dir / "a.txt", "alpha");
   out.write(dir / "sub" / "deeper" / "b.txt", "beta");
   EXPECT_FALSE(fs::exists(dir / "a.txt"));
@@ -56,11 +56,11 @@ TEST_F(StagedOutputsTest, NothingIsVisibleBeforeCommitAndEverythingAfter) {
 TEST_F(StagedOutputsTest, AFailureBeforeCommitKeepsTheOldFilesAndRemovesTheNewFolders) {
   { std::ofstream(dir / "image.png") << "old image"; }
   {
-    StagedOutputs out;
+    io::StagedOutputs out;
     out.write(dir / "image.png", "new image");
     out.write(dir / "new" / "folder" / "metrics.md", "table");
     // The last output cannot be written: its parent is a regular file.
-    EXPECT_THROW(out.write(dir / "image.png" / "x.json", "{}"), OutputError);
+    EXPECT_THROW(out.write(dir / "image.png" / "x.json", "{}"), io::OutputError);
   }  // destroyed without commit
   EXPECT_EQ(read(dir / "image.png"), "old image");
   EXPECT_FALSE(fs::exists(dir / "new"));
@@ -68,12 +68,12 @@ TEST_F(StagedOutputsTest, AFailureBeforeCommitKeepsTheOldFilesAndRemovesTheNewFo
 }
 
 TEST_F(StagedOutputsTest, StagedPathIsBesideTheTargetAndOwnedUntilCommit) {
-  StagedOutputs out;
+  io::StagedOutputs out;
   const fs::path tmp = out.stage(dir / "x.bin");
   EXPECT_EQ(tmp.parent_path(), dir);
   EXPECT_NE(tmp, dir / "x.bin");
-  EXPECT_TRUE(fs::exists(tmp));                         // created at once: staging proves the folder writable
-  EXPECT_THROW(out.stage(dir / "x.bin"), OutputError);  // one file, two outputs: one would be lost
+  EXPECT_TRUE(fs::exists(tmp));                             // created at once: staging proves the folder writable
+  EXPECT_THROW(out.stage(dir / "x.bin"), io::OutputError);  // one file, two outputs: one would be lost
   EXPECT_EQ(out.staged(dir / "x.bin"), tmp);
   std::ofstream(tmp) << "payload";
   out.commit();
@@ -83,32 +83,32 @@ TEST_F(StagedOutputsTest, StagedPathIsBesideTheTargetAndOwnedUntilCommit) {
 }
 
 TEST_F(StagedOutputsTest, WriteFileAtomicallyReplacesInPlace) {
-  write_file_atomically(dir / "r.json", "1");
-  write_file_atomically(dir / "r.json", "2");
+  io::write_file_atomically(dir / "r.json", "1");
+  io::write_file_atomically(dir / "r.json", "2");
   EXPECT_EQ(read(dir / "r.json"), "2");
   EXPECT_EQ(entries(dir), 1u);
-  EXPECT_THROW(write_file_atomically(dir / "r.json" / "under_a_file", "3"), OutputError);
+  EXPECT_THROW(io::write_file_atomically(dir / "r.json" / "under_a_file", "3"), io::OutputError);
   EXPECT_EQ(read(dir / "r.json"), "2");
 }
 
 TEST_F(StagedOutputsTest, TheSameFileUnderTwoNamesIsRefused) {
-  StagedOutputs out;
+  io::StagedOutputs out;
   out.stage(dir / "x.png");
-  EXPECT_THROW(out.stage(dir / "." / "x.png"), OutputError);
+  EXPECT_THROW(out.stage(dir / "." / "x.png"), io::OutputError);
   fs::create_symlink(dir / "x.png", dir / "link.png");
   std::ofstream(dir / "x.png") << "old";
-  EXPECT_THROW(out.stage(dir / "link.png"), OutputError);
+  EXPECT_THROW(out.stage(dir / "link.png"), io::OutputError);
 }
 
 TEST_F(StagedOutputsTest, AnInputIsNeverAnOutput) {
   std::ofstream(dir / "scene.gltf") << "{}";
   std::ofstream(dir / "scene.bin") << "data";
   {
-    StagedOutputs out;
+    io::StagedOutputs out;
     out.protect_input(dir / "scene.gltf");
-    EXPECT_THROW(out.stage(dir / "scene.gltf"), OutputError);
+    EXPECT_THROW(out.stage(dir / "scene.gltf"), io::OutputError);
     out.stage(dir / "scene.bin");
-    EXPECT_THROW(out.protect_input(dir / "sub" / ".." / "scene.bin"), OutputError);  // protected after staging
+    EXPECT_THROW(out.protect_input(dir / "sub" / ".." / "scene.bin"), io::OutputError);  // protected after staging
   }
   EXPECT_EQ(read(dir / "scene.gltf"), "{}");
   EXPECT_EQ(read(dir / "scene.bin"), "data");
@@ -116,20 +116,20 @@ TEST_F(StagedOutputsTest, AnInputIsNeverAnOutput) {
 
 TEST_F(StagedOutputsTest, FoldersAndDeviceNodesAreRefusedUpFront) {
   fs::create_directories(dir / "folder");
-  StagedOutputs out;
-  EXPECT_THROW(out.stage(dir / "folder"), OutputError);
-  EXPECT_THROW(out.stage("/dev/null"), OutputError);  // renaming over it (as root) would destroy the device node
+  io::StagedOutputs out;
+  EXPECT_THROW(out.stage(dir / "folder"), io::OutputError);
+  EXPECT_THROW(out.stage("/dev/null"), io::OutputError);  // renaming over it (as root) would destroy the device node
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
   EXPECT_TRUE(fs::is_directory(dir / "folder"));
 }
 
 TEST_F(StagedOutputsTest, AFolderThatAppearsBeforeCommitStopsEveryRename) {
   std::ofstream(dir / "a.txt") << "old a";
-  StagedOutputs out;
+  io::StagedOutputs out;
   out.write(dir / "a.txt", "new a");
   out.write(dir / "b.txt", "new b");
   fs::create_directories(dir / "b.txt");
-  EXPECT_THROW(out.commit(), OutputError);
+  EXPECT_THROW(out.commit(), io::OutputError);
   EXPECT_EQ(read(dir / "a.txt"), "old a");
 }
 
@@ -137,7 +137,7 @@ TEST_F(StagedOutputsTest, AFailedRenameGivesTheReplacedTargetsTheirOldContents) 
   std::ofstream(dir / "a.txt") << "old a";
   std::ofstream(dir / "c.txt") << "old c";
   {
-    StagedOutputs out;
+    io::StagedOutputs out;
     out.write(dir / "a.txt", "new a");
     out.write(dir / "b.txt", "new b");
     out.write(dir / "c.txt", "new c");
@@ -146,7 +146,7 @@ TEST_F(StagedOutputsTest, AFailedRenameGivesTheReplacedTargetsTheirOldContents) 
     fs::remove(tb);
     fs::create_directories(tb / "inside");
     std::ofstream(dir / "b.txt") << "old b";
-    EXPECT_THROW(out.commit(), OutputError);
+    EXPECT_THROW(out.commit(), io::OutputError);
     fs::remove_all(tb);
   }
   EXPECT_EQ(read(dir / "a.txt"), "old a");  // renamed, then restored from its hard link
@@ -160,7 +160,7 @@ TEST_F(StagedOutputsTest, AFifoIsWrittenNotReplaced) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   std::string got;
   std::thread reader([&] { got = read(fifo); });
-  write_file_atomically(fifo, "through the pipe");
+  io::write_file_atomically(fifo, "through the pipe");
   reader.join();
   EXPECT_EQ(got, "through the pipe");
   EXPECT_TRUE(fs::is_fifo(fifo));
@@ -168,7 +168,7 @@ TEST_F(StagedOutputsTest, AFifoIsWrittenNotReplaced) {
 
 TEST_F(StagedOutputsTest, ALongLegalNameFitsItsTemporary) {
   const std::string name(250, 'n');  // NAME_MAX is 255: a ".tmpPID" suffix would not fit
-  write_file_atomically(dir / (name + ".png"), "ok");
+  io::write_file_atomically(dir / (name + ".png"), "ok");
   EXPECT_EQ(read(dir / (name + ".png")), "ok");
 }
 
@@ -181,8 +181,8 @@ TEST_F(StagedOutputsTest, AShortWriteIsAnErrorAndKeepsTheOldFile) {
   struct rlimit small = old;
   small.rlim_cur = 4096;
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  EXPECT_THROW(write_file_atomically(dir / "big.bin", std::string(100000, 'x')), OutputError);
-  EXPECT_THROW(write_bytes_checked(dir / "direct.bin", std::string(100000, 'x')), OutputError);
+  EXPECT_THROW(io::write_file_atomically(dir / "big.bin", std::string(100000, 'x')), io::OutputError);
+  EXPECT_THROW(io::write_bytes_checked(dir / "direct.bin", std::string(100000, 'x')), io::OutputError);
   ::setrlimit(RLIMIT_FSIZE, &old);
   std::signal(SIGXFSZ, previous);
   EXPECT_EQ(read(dir / "big.bin"), "old");
@@ -191,4 +191,4 @@ TEST_F(StagedOutputsTest, AShortWriteIsAnErrorAndKeepsTheOldFile) {
 }
 
 }  // namespace
-}  // namespace fcomb::cli
+}  // namespace fcomb::io

@@ -4,7 +4,7 @@
 One 4 x 1 plane (subdivided 64 x 16, so per-vertex effects stay small) facing +Z, camera on +Z, a directional light
 from the upper front so the highlight runs along the plane. The texture (256 x 8, in the .bin as a bufferView image)
 holds glTF roughness in G: column u gives n = 5 * 2000^u (log-spaced), r = (2 / (n + 2))^(1/4), the inverse of the
-renderer's mapping n = 2 / r^4 - 2 (host/render/shininess_mapping.hpp), rounded to 8 bits. roughnessFactor 1; no
+renderer's mapping n = 2 / r^4 - 2 (host/shading/shininess_mapping.hpp), rounded to 8 bits. roughnessFactor 1; no
 extras.fcomb.shininess, so the n per pixel comes from the texture (docs/rendering.md, section 4).
 
 Usage: make_roughness_sweep.py [--out out/sweep/roughness_sweep.gltf]

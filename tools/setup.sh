@@ -9,7 +9,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-tools vulkan-validationlayers
   glslang-tools glslc spirv-tools spirv-cross spirv-headers
   libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools libglfw3-dev
-  fonts-dejavu-core  # the label font (DejaVu Sans Mono) OpenImageIO's render_text draws with (host/render/text.hpp)
+  fonts-dejavu-core  # the label font (DejaVu Sans Mono) OpenImageIO's render_text draws with (host/image/text.hpp)
   libgtest-dev libgmock-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   python3 python3-venv
   zstd  # tools/lavapipe_jit.py reads lavapipe's JIT code from Mesa's zstd-compressed disk cache

@@ -18,11 +18,3 @@ add_library(fcomb_bench_fragment OBJECT fragment.cpp)
 target_link_libraries(fcomb_bench_fragment PUBLIC fcomb_bench fcomb_render)
 add_library(fcomb_bench_no_fragment OBJECT fragment_unavailable.cpp)
 target_link_libraries(fcomb_bench_no_fragment PUBLIC fcomb_bench)
-
-# `fcomb report` runs tools/report.py with the set-up's Python (it lives with the benchmark it summarises).
-target_sources(fcomb PRIVATE ${PROJECT_SOURCE_DIR}/host/cli/cmd_report.cpp)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/host/cli/cmd_report.cpp
-  TARGET_DIRECTORY fcomb PROPERTIES
-  COMPILE_DEFINITIONS FCOMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(fcomb PRIVATE fcomb_bench fcomb_bench_fragment)
-target_link_libraries(fcomb-core PRIVATE fcomb_bench fcomb_bench_no_fragment)

@@ -8,12 +8,12 @@
 
 #include "bench/kernels.hpp"
 #include "render/frame_setup.hpp"
-#include "render/gpu_layout.hpp"
+#include "gpu/gpu_layout.hpp"
 #include "render/renderer.hpp"
 #include "render/render_targets.hpp"
-#include "render/scene_loader.hpp"
-#include "render/shading_model.hpp"
-#include "render/shading_plan.hpp"
+#include "scene/scene_loader.hpp"
+#include "shading/shading_model.hpp"
+#include "shading/shading_plan.hpp"
 
 namespace fcomb::bench {
 namespace {

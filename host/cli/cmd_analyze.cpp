@@ -14,7 +14,7 @@
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/output_files.hpp"
+#include "io/output_files.hpp"
 #include "models/domain.hpp"
 
 namespace fcomb::cli {
@@ -44,7 +44,7 @@ int run(const AnalyzeOptions& o) {
     throw DomainError(fmt::format("--threads must be in [0, 256] (0: all cores), not {}", o.threads));
   const std::filesystem::path out = o.out_dir;
   // The seven files (and --json) appear together or not at all; staged now, an unwritable one fails before the sweep.
-  StagedOutputs outputs;
+  io::StagedOutputs outputs;
   for (const char* f :
        {"analyze.md", "metrics.csv", "sources.csv", "curves.csv", "connect.csv", "near_connect.csv", "analyze.json"}) {
     outputs.stage(out / f);

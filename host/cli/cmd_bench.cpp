@@ -7,7 +7,7 @@
 #include "bench/plan.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/output_files.hpp"
+#include "io/output_files.hpp"
 #include "cli/vulkan_session.hpp"
 #include "models/domain.hpp"
 
@@ -97,7 +97,7 @@ int run(const BenchCliOptions& o) {
   session.device->wait_idle();
   auto j = bench::to_json(report);
   j["validation_messages"] = session.validation_messages();
-  if (!o.json_path.empty()) write_file_atomically(o.json_path, j.dump(2) + "\n");
+  if (!o.json_path.empty()) io::write_file_atomically(o.json_path, j.dump(2) + "\n");
   return o.validation && session.validation_messages() > 0 ? kExitCheckFailed : kExitOk;
 }
 

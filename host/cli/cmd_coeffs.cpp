@@ -9,7 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/output_files.hpp"
+#include "io/output_files.hpp"
 #include "models/domain.hpp"
 #include "models/lobe_variable.hpp"
 #include "models/model.hpp"
@@ -121,7 +121,7 @@ int run(const CoeffsOptions& o) {
     }
     out["models"][std::string(to_string(m))] = j;
   }
-  if (!o.json_path.empty()) write_file_atomically(o.json_path, out.dump(2) + "\n");
+  if (!o.json_path.empty()) io::write_file_atomically(o.json_path, out.dump(2) + "\n");
   return kExitOk;
 }
 

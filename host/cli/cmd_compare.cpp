@@ -10,14 +10,14 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/output_files.hpp"
+#include "io/output_files.hpp"
 #include "cli/render_setup.hpp"
-#include "render/cli_options.hpp"
-#include "render/compare.hpp"
-#include "render/image_output.hpp"
-#include "render/input_error.hpp"
-#include "render/render_report.hpp"
-#include "render/scene_loader.hpp"
+#include "cli/render_options.hpp"
+#include "cli/compare.hpp"
+#include "image/image_output.hpp"
+#include "scene/input_error.hpp"
+#include "cli/render_report.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace fcomb::cli {
 namespace {
@@ -62,7 +62,7 @@ int run(const CompareCliOptions& o) {
   const std::filesystem::path dir = o.out;
   // Named by scene, so several scenes can share one output folder (the main job renders Teapot and Robot there).
   const std::string metrics_file = fmt::format("{}_metrics", scene.name);
-  StagedOutputs outputs;
+  io::StagedOutputs outputs;
   outputs.protect_inputs(scene.input_files);
   outputs.stage(dir / (metrics_file + ".json"));
   if (!c.json_path.empty()) outputs.stage(c.json_path);

@@ -6,7 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/output_files.hpp"
+#include "io/output_files.hpp"
 #include "cli/vulkan_session.hpp"
 #include "conform/harness.hpp"
 #include "conform/report.hpp"
@@ -56,7 +56,7 @@ int run(const ConformCliOptions& o) {
   j["validation"] = o.validation;
   j["validation_messages"] = messages;
   j["loader_notices"] = session.loader_notices();
-  if (!o.json_path.empty()) write_file_atomically(o.json_path, j.dump(2) + "\n");
+  if (!o.json_path.empty()) io::write_file_atomically(o.json_path, j.dump(2) + "\n");
   const bool ok = report.passed() && messages == 0;
   std::printf("\nconformance: %s\n", ok ? "PASS" : "FAIL");
   return ok ? kExitOk : kExitCheckFailed;

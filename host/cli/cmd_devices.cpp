@@ -6,7 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/output_files.hpp"
+#include "io/output_files.hpp"
 #include "cli/vulkan_session.hpp"
 #include "fcomb/vk/error.hpp"
 #include "fcomb/vk/instance.hpp"
@@ -35,7 +35,7 @@ int run(const std::string& json_path) {
                  {"api_version", vk::version_string(d.api_version)},
                  {"conformant", d.conformant()}});
   }
-  if (!json_path.empty()) write_file_atomically(json_path, j.dump(2) + "\n");
+  if (!json_path.empty()) io::write_file_atomically(json_path, j.dump(2) + "\n");
   return kExitOk;
 }
 

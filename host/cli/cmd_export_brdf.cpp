@@ -9,7 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/output_files.hpp"
+#include "io/output_files.hpp"
 #include "export/brdf_export.hpp"
 #include "models/domain.hpp"
 #include "models/model.hpp"
@@ -71,7 +71,7 @@ int run(ExportBrdfOptions o) {
   for (Model m : models) {
     files.emplace_back(std::filesystem::path(o.out) / brdf::file_name(m, o.brdf.source), brdf::file_text(m, o.brdf));
   }
-  StagedOutputs outputs;  // the set appears whole or not at all
+  io::StagedOutputs outputs;  // the set appears whole or not at all
   for (const auto& [path, text] : files) outputs.write(path, text);
   outputs.commit();
   for (const auto& [path, text] : files) fmt::print("{}\n", path.string());

@@ -9,15 +9,15 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/output_files.hpp"
+#include "io/output_files.hpp"
 #include "cli/render_setup.hpp"
-#include "render/cli_options.hpp"
-#include "render/image_output.hpp"
-#include "render/input_error.hpp"
-#include "render/render_report.hpp"
+#include "cli/render_options.hpp"
+#include "image/image_output.hpp"
+#include "scene/input_error.hpp"
+#include "cli/render_report.hpp"
 #include "render/renderer.hpp"
-#include "render/scene_loader.hpp"
-#include "render/shading_plan.hpp"
+#include "scene/scene_loader.hpp"
+#include "shading/shading_plan.hpp"
 
 namespace fcomb::cli {
 namespace {
@@ -44,7 +44,7 @@ int run(const RenderCliOptions& o) {
   const render::FrameOptions frame_options = render::frame_options(c);
   const render::DisplayTransform display_transform = render::display_transform(c);
   // The image and the --json appear together or not at all; staged now, an unwritable one fails before the work.
-  StagedOutputs outputs;
+  io::StagedOutputs outputs;
   outputs.protect_input(c.scene);
   outputs.stage(o.out);
   if (!c.json_path.empty()) outputs.stage(c.json_path);

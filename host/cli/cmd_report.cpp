@@ -1,7 +1,7 @@
 // `fcomb report`: the speed-against-error report. Reuses analyze, conform and bench results when given, runs the
 // missing ones (as this executable's own subcommands, so the numbers are exactly what those commands print), then
 // makes the page, the joined JSON and the plots with tools/report.py, all in a scratch folder, and commits the
-// whole set into --out at once (StagedOutputs).
+// whole set into --out at once (io::StagedOutputs).
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,7 +22,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/output_files.hpp"
+#include "io/output_files.hpp"
 #include "cli/vulkan_session.hpp"
 #include "models/domain.hpp"
 
@@ -44,7 +44,7 @@ int run_child(const std::vector<std::string>& args, const fs::path& log) {
   std::fprintf(stderr, "fcomb report: running %s\n", args.size() > 1 ? args[1].c_str() : args[0].c_str());
   std::fflush(nullptr);
   const pid_t pid = fork();
-  if (pid < 0) throw OutputError("fork failed");
+  if (pid < 0) throw io::OutputError("fork failed");
   if (pid == 0) {
     std::FILE* f = std::freopen(log.c_str(), "w", stdout);
     if (!f) _exit(kExitBadInput);
@@ -55,17 +55,17 @@ int run_child(const std::vector<std::string>& args, const fs::path& log) {
     _exit(127);
   }
   int status = 0;
-  if (waitpid(pid, &status, 0) < 0) throw OutputError("waitpid failed");
+  if (waitpid(pid, &status, 0) < 0) throw io::OutputError("waitpid failed");
   return WIFEXITED(status) ? WEXITSTATUS(status) : kExitCheckFailed;
 }
 
 // The run's own scratch folder (the children and tools/report.py write there; nothing of it is a result until
-// StagedOutputs commits its files into --out), removed when the run ends, however it ends.
+// io::StagedOutputs commits its files into --out), removed when the run ends, however it ends.
 class WorkFolder {
  public:
   WorkFolder() {
     std::string pattern = (fs::temp_directory_path() / "fcomb-report-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw OutputError("cannot create a scratch folder in " + pattern);
+    if (!mkdtemp(pattern.data())) throw io::OutputError("cannot create a scratch folder in " + pattern);
     path_ = pattern;
   }
   WorkFolder(const WorkFolder&) = delete;
@@ -84,13 +84,13 @@ void copy_into(const fs::path& from, const fs::path& to) {
   std::error_code ec;
   fs::create_directories(to.parent_path(), ec);
   fs::copy(from, to, fs::copy_options::overwrite_existing | fs::copy_options::recursive, ec);
-  if (ec) throw OutputError(fmt::format("cannot copy {} to {}: {}", from.string(), to.string(), ec.message()));
+  if (ec) throw io::OutputError(fmt::format("cannot copy {} to {}: {}", from.string(), to.string(), ec.message()));
 }
 
 std::string read_all(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.good() && !in.eof()) throw OutputError("cannot read back " + p.string());
+  if (!in.good() && !in.eof()) throw io::OutputError("cannot read back " + p.string());
   return bytes;
 }
 
@@ -122,17 +122,17 @@ int run(const ReportOptions& o) {
     open_session(o.device, false);
   }
   // Every file of the report (the page, the joined JSON, the plots, the data it was made from and the logs)
-  // appears in --out together or not at all: the work happens in a scratch folder and StagedOutputs commits the
+  // appears in --out together or not at all: the work happens in a scratch folder and io::StagedOutputs commits the
   // whole set at the end. The page and the joined JSON are staged now, so an unwritable --out fails before the
   // runs.
-  StagedOutputs outputs;
+  io::StagedOutputs outputs;
   outputs.stage(out / "README.md");
   outputs.stage(out / "report.json");
   const WorkFolder work;
   const fs::path data = work.path() / "data";
   std::error_code ec;
   fs::create_directories(data, ec);
-  if (ec) throw OutputError(fmt::format("cannot create {}: {}", data.string(), ec.message()));
+  if (ec) throw io::OutputError(fmt::format("cannot create {}: {}", data.string(), ec.message()));
   std::vector<std::string> device;
   if (!o.device.empty()) device = {"--device", o.device};
   // Given inputs already where the report keeps them (`--analyze report/data/analyze --out report`) stay as they
@@ -155,7 +155,7 @@ int run(const ReportOptions& o) {
   if (!o.analyze_dir.empty()) {
     reuse(o.analyze_dir, fs::path("data") / "analyze");
   } else if (run_child({self, "analyze", "--quiet", "--out", (data / "analyze").string()}, data / "analyze.log") != 0) {
-    throw OutputError("fcomb analyze failed (its error is above); nothing written");
+    throw io::OutputError("fcomb analyze failed (its error is above); nothing written");
   }
   if (!o.conform_json.empty()) {
     reuse(o.conform_json, fs::path("data") / "conform.json");
@@ -165,7 +165,7 @@ int run(const ReportOptions& o) {
     // A failing conformance still gives a report (marked FAIL per model); only a run that wrote nothing stops it.
     run_child(args, data / "conform.log");
     if (!fs::exists(data / "conform.json"))
-      throw OutputError("fcomb conform wrote no results (its error is above); nothing written");
+      throw io::OutputError("fcomb conform wrote no results (its error is above); nothing written");
   }
   if (!o.bench_json.empty()) {
     reuse(o.bench_json, fs::path("data") / "bench.json");
@@ -174,7 +174,7 @@ int run(const ReportOptions& o) {
     if (o.quick) args.push_back("--quick");
     args.insert(args.end(), device.begin(), device.end());
     if (run_child(args, data / "bench.log") != 0)
-      throw OutputError("fcomb bench failed (its error is above); nothing written");
+      throw io::OutputError("fcomb bench failed (its error is above); nothing written");
   }
   // The report's labels and groupings are the catalogue's: the script reads them instead of keeping a copy.
   nlohmann::json catalogue = nlohmann::json::array();
@@ -185,10 +185,10 @@ int run(const ReportOptions& o) {
                          {"physically_based", k.brdf},
                          {"block_in_shader", k.block_in_shader}});
   }
-  write_bytes_checked(data / "catalogue.json", catalogue.dump(1) + "\n");
+  io::write_bytes_checked(data / "catalogue.json", catalogue.dump(1) + "\n");
   const int rc = run_child({o.python, script, work.path().string()}, data / "report.log");
   // Nothing is committed on a failure: --out keeps what it had. The script's one-line reason is on stderr above.
-  if (rc != 0) throw OutputError(fmt::format("tools/report.py failed with {}; nothing written", rc));
+  if (rc != 0) throw io::OutputError(fmt::format("tools/report.py failed with {}; nothing written", rc));
   const bool passed = conformance_passed(data / "conform.json");
   for (const auto& e : fs::recursive_directory_iterator(work.path())) {
     if (!e.is_regular_file()) continue;

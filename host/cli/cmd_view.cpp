@@ -10,15 +10,15 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/output_files.hpp"
+#include "io/output_files.hpp"
 #include "cli/render_setup.hpp"
-#include "render/cli_options.hpp"
-#include "render/image_output.hpp"
-#include "render/input_error.hpp"
-#include "render/render_report.hpp"
-#include "render/scene_loader.hpp"
-#include "render/shading_plan.hpp"
-#include "render/text.hpp"
+#include "cli/render_options.hpp"
+#include "image/image_output.hpp"
+#include "scene/input_error.hpp"
+#include "cli/render_report.hpp"
+#include "scene/scene_loader.hpp"
+#include "shading/shading_plan.hpp"
+#include "image/text.hpp"
 #include "view/overlay.hpp"
 #include "view/viewer.hpp"
 #include "view/window.hpp"
@@ -77,7 +77,7 @@ int run(const ViewCliOptions& o) {
   if (vo.overlay) (void)render::label_font();     // and a missing overlay font
 
   // The screenshot and the --json appear together or not at all; staged now, an unwritable one fails first.
-  StagedOutputs outputs;
+  io::StagedOutputs outputs;
   outputs.protect_inputs(scene.input_files);
   if (!o.screenshot.empty()) outputs.stage(o.screenshot);
   if (!c.json_path.empty()) outputs.stage(c.json_path);

@@ -10,13 +10,9 @@
 
 #include <fmt/format.h>
 
-#include "cli/output_files.hpp"
-#include "cli/vulkan_session.hpp"
 #include "fcomb/vk/error.hpp"
+#include "io/input_failure.hpp"
 #include "models/domain.hpp"
-#include "render/image_output.hpp"
-#include "render/input_error.hpp"
-#include "view/window.hpp"
 
 namespace fcomb::cli {
 namespace {
@@ -54,17 +50,10 @@ int exit_code_for(std::exception_ptr error) {
     std::rethrow_exception(error);
   } catch (const DomainError& e) {
     return bad_input(e);
-  } catch (const DeviceSetupError& e) {
-    return bad_input(e);
   } catch (const vk::UnsupportedError& e) {
     return bad_input(e);
-  } catch (const OutputError& e) {
-    return bad_input(e);
-  } catch (const render::InputError& e) {
-    return bad_input(e);
-  } catch (const render::ImageWriteError& e) {
-    return bad_input(e);
-  } catch (const view::WindowError& e) {
+  } catch (const io::InputFailure& e) {
+    // Every layer's bad-input type derives from it: scenes, images, outputs, devices, windows.
     return bad_input(e);
   } catch (const std::bad_alloc&) {
     // A request larger than the host can hold: the input asked too much, one line and no partial output.

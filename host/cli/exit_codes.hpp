@@ -14,7 +14,7 @@ inline constexpr int kExitBadInput = 2;     // bad usage, bad numbers, unreadabl
 
 // What an error of any subcommand becomes: one line on stderr and an exit code. Bad input gives kExitBadInput and
 // "fcomb: error: <what>": fcomb::DomainError (numbers and options), DeviceSetupError (no driver, no matching device,
-// a failed set-up), vk::UnsupportedError (a capability the device or the window's surface lacks), OutputError,
+// a failed set-up), vk::UnsupportedError (a capability the device or the window's surface lacks), io::OutputError,
 // render::InputError (a bad scene, an option the device cannot honour), render::ImageWriteError and
 // view::WindowError (no display). Anything else is a bug: "fcomb: internal error: <what>", kExitCheckFailed.
 // Which Vulkan failures are bad input is decided where they are thrown (open_session, the vk layer's

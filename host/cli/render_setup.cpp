@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "render/input_error.hpp"
+#include "scene/input_error.hpp"
 #include "render/render_targets.hpp"
 
 namespace fcomb::cli {

@@ -5,7 +5,7 @@
 #include <chrono>
 
 #include "cli/vulkan_session.hpp"
-#include "render/cli_options.hpp"
+#include "cli/render_options.hpp"
 
 namespace fcomb::cli {
 

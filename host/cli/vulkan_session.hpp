@@ -5,15 +5,16 @@
 #include <string>
 #include <vector>
 
+#include "io/input_failure.hpp"
 #include "fcomb/vk/device.hpp"
 #include "fcomb/vk/instance.hpp"
 
 namespace fcomb::cli {
 
 // Device errors at set-up (no device, no match, missing feature) are bad input for the CLI: exit 2.
-class DeviceSetupError : public std::runtime_error {
+class DeviceSetupError : public io::InputFailure {
  public:
-  using std::runtime_error::runtime_error;
+  using io::InputFailure::InputFailure;
 };
 
 struct VulkanSession {

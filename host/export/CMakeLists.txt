@@ -44,7 +44,3 @@ add_custom_command(
   VERBATIM
 )
 add_custom_target(fcomb_brdf_glsl DEPENDS ${stamp})
-
-target_sources(fcomb PRIVATE ${PROJECT_SOURCE_DIR}/host/cli/cmd_export_brdf.cpp)
-target_link_libraries(fcomb PRIVATE fcomb_export)
-add_dependencies(fcomb fcomb_brdf_glsl)

@@ -23,7 +23,7 @@
 //
 // The BRDF, per the paper's formula: f = S F G / ((N.L)(N.V)). With a normalised S this is 4x the Cook-Torrance form
 // D F G / (4 (N.L)(N.V)) (Löw et al. fold constants into A). fcomb keeps the paper's denominator here and lets the
-// renderer's scale absorb the constant (host/render/shading_model.hpp).
+// renderer's scale absorb the constant (host/shading/shading_model.hpp).
 #pragma once
 
 #include "cook_torrance.hpp"

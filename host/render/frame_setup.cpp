@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "render/input_error.hpp"
+#include "scene/input_error.hpp"
 
 namespace fcomb::render {
 

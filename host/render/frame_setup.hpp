@@ -4,10 +4,10 @@
 
 #include <optional>
 
-#include "render/camera.hpp"
-#include "render/lighting.hpp"
+#include "shading/camera.hpp"
+#include "shading/lighting.hpp"
 #include "render/renderer.hpp"
-#include "render/scene.hpp"
+#include "scene/scene.hpp"
 
 namespace fcomb::render {
 

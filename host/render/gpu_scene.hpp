@@ -7,8 +7,8 @@
 
 #include "fcomb/vk/buffer.hpp"
 #include "fcomb/vk/device.hpp"
-#include "render/gpu_layout.hpp"
-#include "render/scene.hpp"
+#include "gpu/gpu_layout.hpp"
+#include "scene/scene.hpp"
 
 namespace fcomb::render {
 

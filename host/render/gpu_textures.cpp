@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include "fcomb/vk/buffer.hpp"
-#include "render/input_error.hpp"
-#include "render/texture_mips.hpp"
+#include "scene/input_error.hpp"
+#include "scene/texture_mips.hpp"
 
 namespace fcomb::render {
 namespace {

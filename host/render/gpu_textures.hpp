@@ -14,8 +14,8 @@
 #include "fcomb/vk/image.hpp"
 #include "fcomb/vk/pipeline_layout.hpp"
 #include "fcomb/vk/sampler.hpp"
-#include "render/gpu_layout.hpp"
-#include "render/scene.hpp"
+#include "gpu/gpu_layout.hpp"
+#include "scene/scene.hpp"
 
 namespace fcomb::render {
 

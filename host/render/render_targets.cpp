@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <glm/gtc/packing.hpp>
 
-#include "render/input_error.hpp"
+#include "scene/input_error.hpp"
 
 namespace fcomb::render {
 namespace {

@@ -4,7 +4,7 @@
 //
 // Colour is R32G32B32A32_SFLOAT (R16G16B16A16_SFLOAT if the device cannot render or multisample it): linear light,
 // no clamping, so EXR output and the image metrics see the shader's values; sRGB encoding for PNG happens on the
-// host (render/srgb.hpp), exactly and identically on every device.
+// host (image/srgb.hpp), exactly and identically on every device.
 #pragma once
 
 #include <optional>
@@ -13,7 +13,7 @@
 #include "fcomb/vk/device.hpp"
 #include "fcomb/vk/image.hpp"
 #include "fcomb/vk/render_pass.hpp"
-#include "render/float_image.hpp"
+#include "image/float_image.hpp"
 
 namespace fcomb::render {
 

@@ -17,13 +17,13 @@
 #include "fcomb/vk/graphics_pipeline.hpp"
 #include "fcomb/vk/queries.hpp"
 #include "fcomb/vk/shader.hpp"
-#include "render/camera.hpp"
-#include "render/float_image.hpp"
+#include "shading/camera.hpp"
+#include "image/float_image.hpp"
 #include "render/gpu_scene.hpp"
 #include "render/gpu_textures.hpp"
-#include "render/lighting.hpp"
+#include "shading/lighting.hpp"
 #include "render/render_targets.hpp"
-#include "render/shading_plan.hpp"
+#include "shading/shading_plan.hpp"
 
 namespace fcomb::render {
 

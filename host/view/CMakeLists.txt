@@ -11,7 +11,3 @@ add_library(fcomb_view STATIC
 )
 target_include_directories(fcomb_view PUBLIC ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(fcomb_view PUBLIC fcomb_render fcomb::vk PRIVATE glfw fmt::fmt)
-
-# The `fcomb view` subcommand lives with the library it drives.
-target_sources(fcomb PRIVATE ${PROJECT_SOURCE_DIR}/host/cli/cmd_view.cpp)
-target_link_libraries(fcomb PRIVATE fcomb_view)

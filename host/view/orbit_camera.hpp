@@ -6,8 +6,8 @@
 
 #include <optional>
 
-#include "render/camera.hpp"
-#include "render/scene.hpp"
+#include "shading/camera.hpp"
+#include "scene/scene.hpp"
 
 namespace fcomb::view {
 

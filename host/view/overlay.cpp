@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "render/text.hpp"
+#include "image/text.hpp"
 
 namespace fcomb::view {
 

@@ -1,4 +1,4 @@
-// The on-screen text (model, n, frame time), drawn with the label font (render/text.hpp) into the 8-bit sRGB frame
+// The on-screen text (model, n, frame time), drawn with the label font (image/text.hpp) into the 8-bit sRGB frame
 // after encoding, so the shaded pixels outside the band are exactly `fcomb render`'s PNG bytes.
 // OpenImageIO's render_text costs about 2.5 ms for the two lines (shared 2-core machine; the 5x7 bitmap font it
 // replaced took 0.005 ms), beside 21-33 ms for the table sRGB encode of a 1024x768 frame and the render itself
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "render/image_output.hpp"
+#include "image/image_output.hpp"
 
 namespace fcomb::view {
 

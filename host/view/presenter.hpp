@@ -15,7 +15,7 @@
 #include "fcomb/vk/semaphore.hpp"
 #include "fcomb/vk/surface.hpp"
 #include "fcomb/vk/swapchain.hpp"
-#include "render/image_output.hpp"
+#include "image/image_output.hpp"
 
 namespace fcomb::view {
 

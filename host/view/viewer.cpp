@@ -7,10 +7,10 @@
 #include <fmt/format.h>
 
 #include "fcomb/vk/error.hpp"
-#include "render/image_output.hpp"
+#include "image/image_output.hpp"
 #include "render/render_targets.hpp"
 #include "render/renderer.hpp"
-#include "render/srgb_encoder.hpp"
+#include "image/srgb_encoder.hpp"
 #include "view/orbit_camera.hpp"
 #include "view/overlay.hpp"
 #include "view/presenter.hpp"

@@ -12,10 +12,10 @@
 #include "fcomb/vk/device.hpp"
 #include "fcomb/vk/surface.hpp"
 #include "render/frame_setup.hpp"
-#include "render/image_output.hpp"
-#include "render/scene.hpp"
-#include "render/shading_plan.hpp"
-#include "render/tone_mapping.hpp"
+#include "image/image_output.hpp"
+#include "scene/scene.hpp"
+#include "shading/shading_plan.hpp"
+#include "image/tone_mapping.hpp"
 #include "view/window.hpp"
 
 namespace fcomb::view {

@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "models/domain.hpp"
-#include "render/input_error.hpp"
-#include "render/shininess_mapping.hpp"
+#include "scene/input_error.hpp"
+#include "shading/shininess_mapping.hpp"
 
 namespace fcomb::view {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "render/scene.hpp"
-#include "render/shading_plan.hpp"
+#include "scene/scene.hpp"
+#include "shading/shading_plan.hpp"
 
 namespace fcomb::view {
 

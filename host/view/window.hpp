@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/input_failure.hpp"
 #include "fcomb/vk/instance.hpp"
 #include "fcomb/vk/surface.hpp"
 #include "view/viewer_state.hpp"
@@ -17,9 +18,9 @@ struct GLFWwindow;
 namespace fcomb::view {
 
 // No display, no Vulkan loader for GLFW, a window or surface that cannot be made: bad environment, exit 2.
-class WindowError : public std::runtime_error {
+class WindowError : public io::InputFailure {
  public:
-  using std::runtime_error::runtime_error;
+  using io::InputFailure::InputFailure;
 };
 
 // glfwInit / glfwTerminate. One per process.

@@ -1,4 +1,4 @@
-// The FCOMB_FEATURES bits of shade_textured.frag; mirrors host/render/material_features.hpp (feature::k*).
+// The FCOMB_FEATURES bits of shade_textured.frag; mirrors host/shading/material_features.hpp (feature::k*).
 #ifndef FCOMB_RENDER_MATERIAL_FEATURES_GLSL
 #define FCOMB_RENDER_MATERIAL_FEATURES_GLSL
 

@@ -1,4 +1,4 @@
-// The renderer's descriptor and push-constant layout. Mirrored by host/render/gpu_layout.hpp (static_asserted
+// The renderer's descriptor and push-constant layout. Mirrored by host/gpu/gpu_layout.hpp (static_asserted
 // offsets); vec4/mat4 members only, so std140 and std430 agree.
 #ifndef FCOMB_RENDER_LAYOUT_GLSL
 #define FCOMB_RENDER_LAYOUT_GLSL
@@ -9,7 +9,7 @@
 #define RENDER_LIGHT_DIRECTIONAL 0
 #define RENDER_LIGHT_POINT 1
 #define RENDER_LIGHT_SPOT 2
-// FCOMB_MODEL's value for shade.frag's flat measurement pass (host/render/gpu_layout.hpp kFlatFragmentId).
+// FCOMB_MODEL's value for shade.frag's flat measurement pass (host/gpu/gpu_layout.hpp kFlatFragmentId).
 #define RENDER_FLAT_FRAGMENT_ID 101
 
 struct RenderLight {

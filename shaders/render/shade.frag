@@ -10,7 +10,7 @@
 // The physically based models (FCOMB_MODEL_COOK_TORRANCE, FCOMB_MODEL_LOW_ABC; fcomb/brdf.glsl) replace F(c) by
 // f(L, V) (N.L), the BRDF times the cosine, with s chosen on the host so that at the mirror configuration
 // L = V = N the term equals the Blinn-Phong one it is compared with: 1 unnormalised, (n + 2) / 2 c^n's peak
-// normalised (host/render/shading_model.hpp, specular_scale).
+// normalised (host/shading/shading_model.hpp, specular_scale).
 #version 450
 #extension GL_GOOGLE_include_directive : require
 

@@ -46,7 +46,7 @@ vec3 shade_lights(vec3 N, vec3 V, vec3 p, vec3 base, FcombLobe lobe, vec4 brdf, 
     if (NdotL > 0.0) {
       float specular;
       if (fcomb_is_brdf_model(FCOMB_MODEL)) {
-        // Physically based models: the full BRDF times N.L, scaled by s (host/render/shading_model.hpp).
+        // Physically based models: the full BRDF times N.L, scaled by s (host/shading/shading_model.hpp).
         specular = fcomb_brdf_specular(FCOMB_MODEL, N, L, V, brdf) * NdotL * s;
       } else {
         float c;

@@ -1,10 +1,10 @@
-// shade.frag for glTF materials with textures (host/render/material_features.hpp): the FCOMB_FEATURES
+// shade.frag for glTF materials with textures (host/shading/material_features.hpp): the FCOMB_FEATURES
 // specialization constant says which of the five textures (set 1), the alpha mask, COLOR_0 and TANGENT this draw
 // uses, so each pipeline holds only its own features' code and the host builds only the combinations a scene uses.
 //   base   = baseColorFactor * baseColorTexture (sRGB, decoded by the sampler) * COLOR_0; alpha likewise;
 //   MASK   : alpha < alphaCutoff is discarded;
 //   n      : with a roughness texture, per pixel: r = roughnessFactor * texel.g, alpha = r^2,
-//            n = clamp(2 / alpha^2 - 2, 1, 10000) (host/render/shininess_mapping.hpp's mapping), fed to the model's
+//            n = clamp(2 / alpha^2 - 2, 1, 10000) (host/shading/shininess_mapping.hpp's mapping), fed to the model's
 //            per-pixel form (n alone, or the minimax block from fcomb_f_comb_minimax_from_n);
 //   N      : normalTexture in tangent space, scaled in xy by normalTexture.scale; the frame is TANGENT's when the
 //            primitive has one, else built per pixel from the derivatives of position and uv (docs/rendering.md);

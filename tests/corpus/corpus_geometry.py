@@ -9,7 +9,7 @@ import copy
 import struct
 
 FLOAT, UBYTE, USHORT, UINT = 5126, 5121, 5123, 5125
-ZERO_ACCESSOR_LIMIT = 1 << 20  # kMaxZeroAccessorElements in host/render/gltf_accessor.hpp
+ZERO_ACCESSOR_LIMIT = 1 << 20  # kMaxZeroAccessorElements in host/scene/gltf_accessor.hpp
 
 
 def geometry_cases(c, base, gltf_bytes, pack_positions):

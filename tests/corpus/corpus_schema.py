@@ -1,6 +1,6 @@
 """Hostile JSON structure and the glTF 2.0 schema's rules (issue 15), as malformed-scene corpus cases.
 
-Called by make_corpus.py. Every rule host/render/gltf_schema_check.cpp enforces has a bad case here whose pattern
+Called by make_corpus.py. Every rule host/scene/gltf_schema_check.cpp enforces has a bad case here whose pattern
 names the property; "(was accepted)" in a description marks the ones fcomb rendered before that check existed
 (tinygltf coerced, dropped or defaulted the value). The odd-but-valid cases sit exactly on a bound the schema
 allows, so a check that is off by one (> for >=) fails them.
@@ -8,7 +8,7 @@ allows, so a check that is off by one (> for >=) fails them.
 import math
 import struct
 
-DEPTH_LIMIT = 64  # kMaxJsonDepth in host/render/gltf_json_bounds.hpp
+DEPTH_LIMIT = 64  # kMaxJsonDepth in host/scene/gltf_json_bounds.hpp
 SIZE_LIMIT = 64 << 20  # kMaxJsonBytes
 VALUE_LIMIT = 4000000  # kMaxJsonValues
 

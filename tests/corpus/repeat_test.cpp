@@ -19,8 +19,8 @@
 #include "fcomb/vk/instance.hpp"
 #include "render/frame_setup.hpp"
 #include "render/renderer.hpp"
-#include "render/scene_loader.hpp"
-#include "render/shading_plan.hpp"
+#include "scene/scene_loader.hpp"
+#include "shading/shading_plan.hpp"
 #include "test_scenes.hpp"
 
 namespace fcomb {

@@ -21,9 +21,9 @@
 
 #include "models/domain.hpp"
 #include "render/frame_setup.hpp"
-#include "render/input_error.hpp"
-#include "render/scene_loader.hpp"
-#include "render/shading_plan.hpp"
+#include "scene/input_error.hpp"
+#include "scene/scene_loader.hpp"
+#include "shading/shading_plan.hpp"
 
 namespace {
 

@@ -11,11 +11,11 @@
 
 #include <tiny_gltf.h>
 
-#include "render/gltf_accessor.hpp"
-#include "render/input_error.hpp"
-#include "render/primitive_assembly.hpp"
-#include "render/render_report.hpp"
-#include "render/scene_loader.hpp"
+#include "scene/gltf_accessor.hpp"
+#include "scene/input_error.hpp"
+#include "scene/primitive_assembly.hpp"
+#include "cli/render_report.hpp"
+#include "scene/scene_loader.hpp"
 #include "test_scenes.hpp"
 
 namespace fcomb::render::test {

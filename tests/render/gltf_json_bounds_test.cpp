@@ -1,11 +1,11 @@
-// The raw-JSON bounds the loader applies before any parser walks the text (host/render/gltf_json_bounds.hpp):
+// The raw-JSON bounds the loader applies before any parser walks the text (host/scene/gltf_json_bounds.hpp):
 // nesting depth and value count outside strings, escapes honoured, the limits exact. No Vulkan here.
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "render/gltf_json_bounds.hpp"
-#include "render/input_error.hpp"
+#include "scene/gltf_json_bounds.hpp"
+#include "scene/input_error.hpp"
 
 namespace fcomb::render::test {
 namespace {

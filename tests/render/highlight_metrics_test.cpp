@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/compare.hpp"
-#include "render/shading_model.hpp"
+#include "cli/compare.hpp"
+#include "shading/shading_model.hpp"
 #include "render_fixture.hpp"
 
 namespace fcomb::render::test {

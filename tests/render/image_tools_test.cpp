@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "render/contact_sheet.hpp"
-#include "render/heatmap.hpp"
-#include "render/image_metrics.hpp"
-#include "render/input_error.hpp"
-#include "render/srgb.hpp"
-#include "render/text.hpp"
+#include "image/contact_sheet.hpp"
+#include "image/heatmap.hpp"
+#include "image/image_metrics.hpp"
+#include "scene/input_error.hpp"
+#include "image/srgb.hpp"
+#include "image/text.hpp"
 
 namespace fcomb::render::test {
 namespace {
@@ -110,7 +110,7 @@ TEST(Heatmap, InfernoAndLegend) {
 
 TEST(LabelText, DrawsWithTheDebianFont) {
   EXPECT_NO_THROW(label_font());
-  EXPECT_THROW(require_font("/nonexistent/font.ttf"), InputError);
+  EXPECT_THROW(require_font("/nonexistent/font.ttf"), fcomb::io::InputFailure);
   EXPECT_EQ(text_width("", 16), 0);
   EXPECT_GT(text_width("f_comb", 16), text_width("f_c", 16));
   EXPECT_GT(text_width("f_comb", 16), text_width("f_comb", 9));

@@ -7,10 +7,10 @@
 #include <iterator>
 #include <cmath>
 
-#include "render/gpu_layout.hpp"
-#include "render/image_output.hpp"
-#include "render/input_error.hpp"
-#include "render/shading_model.hpp"
+#include "gpu/gpu_layout.hpp"
+#include "image/image_output.hpp"
+#include "scene/input_error.hpp"
+#include "shading/shading_model.hpp"
 #include "render_fixture.hpp"
 
 namespace fcomb::render::test {

@@ -8,7 +8,7 @@
 #include "models/domain.hpp"
 #include "models/low_abc.hpp"
 #include "models/roughness_mapping.hpp"
-#include "render/shading_model.hpp"
+#include "shading/shading_model.hpp"
 #include "render_fixture.hpp"
 
 namespace fcomb::render::test {

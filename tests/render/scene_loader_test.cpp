@@ -6,10 +6,10 @@
 #include <fstream>
 #include <limits>
 
-#include "render/camera.hpp"
-#include "render/input_error.hpp"
-#include "render/scene_loader.hpp"
-#include "render/shininess_mapping.hpp"
+#include "shading/camera.hpp"
+#include "scene/input_error.hpp"
+#include "scene/scene_loader.hpp"
+#include "shading/shininess_mapping.hpp"
 #include "test_scenes.hpp"
 
 namespace fcomb::render::test {

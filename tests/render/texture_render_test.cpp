@@ -7,10 +7,10 @@
 #include <fstream>
 
 #include "render/gpu_textures.hpp"
-#include "render/input_error.hpp"
-#include "render/render_report.hpp"
-#include "render/texture_decode.hpp"
-#include "render/texture_mips.hpp"
+#include "scene/input_error.hpp"
+#include "cli/render_report.hpp"
+#include "scene/texture_decode.hpp"
+#include "scene/texture_mips.hpp"
 #include "render_fixture.hpp"
 
 namespace fcomb::render::test {

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <limits>
 
-#include "render/cli_options.hpp"
-#include "render/input_error.hpp"
-#include "render/tone_mapping.hpp"
+#include "cli/render_options.hpp"
+#include "scene/input_error.hpp"
+#include "image/tone_mapping.hpp"
 
 namespace fcomb::render::test {
 namespace {

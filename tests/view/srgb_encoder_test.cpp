@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "render/srgb.hpp"
-#include "render/srgb_encoder.hpp"
+#include "image/srgb.hpp"
+#include "image/srgb_encoder.hpp"
 
 namespace fcomb::render {
 namespace {

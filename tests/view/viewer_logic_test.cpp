@@ -2,8 +2,8 @@
 // refusals the coefficient source imposes, reset; the orbit camera starting exactly from `render`'s view.
 #include <gtest/gtest.h>
 
-#include "render/camera.hpp"
-#include "render/shading_model.hpp"
+#include "shading/camera.hpp"
+#include "shading/shading_model.hpp"
 #include "view/orbit_camera.hpp"
 #include "view/viewer_state.hpp"
 
