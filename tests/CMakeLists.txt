@@ -14,6 +14,7 @@ add_executable(fcomb_host_tests
   schlick_forms_test.cpp
   fast_pow_test.cpp
   lobe_forms_test.cpp
+  microfacet_test.cpp
 )
 target_link_libraries(fcomb_host_tests PRIVATE fcomb_analysis GTest::gtest_main)
 set_source_files_properties(stability_test.cpp pieces_test.cpp minimax_pp_test.cpp schlick_forms_test.cpp fast_pow_test.cpp lobe_forms_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

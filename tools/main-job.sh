@@ -18,6 +18,6 @@ tools/render_metrics.sh build/fcomb out
 echo "main job: [4/4] roughness sweep: n per pixel from a texture, 5 .. 10000, exact and per-pixel F_COMB" >&2
 mkdir -p out/sweep
 .venv/bin/python tools/make_roughness_sweep.py --out out/sweep/roughness_sweep.gltf
-build/fcomb compare out/sweep/roughness_sweep.gltf --out out/sweep \
+build/fcomb compare out/sweep/roughness_sweep.gltf --shading paper --out out/sweep \
   --models blinn_phong,f_comb_fit,f_comb_minimax_pp,f_comb_minimax
 echo "main job: done: out/analyze/ (figures in out/analyze/figures/), out/fig8/, out/beyond/, out/sweep/" >&2

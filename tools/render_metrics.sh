@@ -13,10 +13,11 @@ fcomb=$1 out=$2 data=${3:-}
 assets="$(cd "$(dirname "$0")/.." && pwd)/assets"
 for scene in teapot robot; do
   echo "render_metrics: Fig. 8, $scene" >&2
-  "$fcomb" compare "$assets/$scene.gltf" --out "$out/fig8" --models blinn_phong,f_kv,f_kub,f_comb >/dev/null
+  "$fcomb" compare "$assets/$scene.gltf" --shading paper --out "$out/fig8" --models blinn_phong,f_kv,f_kub,f_comb \
+    >/dev/null
 done
 echo "render_metrics: beyond the paper: minimax F_COMB, spherical Gaussian, Cook-Torrance, Löw ABC on the Teapot" >&2
-"$fcomb" compare "$assets/teapot.gltf" --out "$out/beyond" \
+"$fcomb" compare "$assets/teapot.gltf" --shading paper --out "$out/beyond" \
   --models blinn_phong,f_comb,f_comb_minimax,spherical_gaussian,cook_torrance,low_abc >/dev/null
 if [ -n "$data" ]; then
   mkdir -p "$data/fig8" "$data/beyond"

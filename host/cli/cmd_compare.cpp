@@ -68,6 +68,8 @@ int run(const CompareCliOptions& o) {
   if (!c.json_path.empty()) outputs.stage(c.json_path);
   options.shading.shininess = render::shininess_override(c);
   options.shading.normalize = c.normalize;
+  options.shading.shading = shading_mode(c);
+  apply_per_pixel_rule(c, options.shading);
   std::vector<render::CompareRun> runs = render::plan_comparison(scene, options);
   if (c.verbose) {
     for (const auto& r : runs) std::fputs(render::describe_plan(scene, r.plan).c_str(), stderr);

@@ -61,6 +61,8 @@ int run(const RenderCliOptions& o) {
   shading.source = render::coeff_source(c);
   shading.shininess = render::shininess_override(c);
   shading.normalize = c.normalize;
+  shading.shading = shading_mode(c);
+  render::apply_per_pixel_rule(c, shading);
   if (o.max_error_opt->count() > 0) {
     if (o.model_opt->count() > 0) throw render::InputError("--model and --max-error exclude each other");
     if (!(o.max_error > 0.0) || !std::isfinite(o.max_error)) {

@@ -64,6 +64,8 @@ int run(const ViewCliOptions& o) {
   vo.shading.source = render::coeff_source(c);
   vo.shading.shininess = render::shininess_override(c);
   vo.shading.normalize = c.normalize;
+  vo.shading.shading = shading_mode(c);
+  apply_per_pixel_rule(c, vo.shading);
   vo.frames = o.frames;
   vo.overlay = !o.no_overlay;
   vo.read_back = !o.screenshot.empty();

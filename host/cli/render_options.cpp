@@ -10,6 +10,34 @@
 
 namespace fcomb::render {
 
+ShadingMode shading_mode(const CommonCliOptions& o) {
+  const auto mode = parse_shading_mode(o.shading);
+  if (!mode) throw InputError(fmt::format("--shading must be gltf or paper, not '{}'", o.shading));
+  if (*mode == ShadingMode::gltf && o.normalize) {
+    throw InputError("--normalize is for --shading paper (the gltf mode's lobe is always the normalised D)");
+  }
+  return *mode;
+}
+
+void apply_per_pixel_rule(const CommonCliOptions& o, ShadingOptions& shading) {
+  using Rule = ShadingOptions::PerPixelRule;
+  if (o.per_pixel_fallback == "factor") {
+    shading.per_pixel_rule = Rule::factor;
+  } else if (o.per_pixel_fallback == "refuse") {
+    shading.per_pixel_rule = Rule::refuse;
+  } else {
+    const auto model = parse_shading_model(o.per_pixel_fallback);
+    if (!model || !has_per_pixel_shininess(*model)) {
+      throw InputError(
+          fmt::format("--per-pixel-fallback must be factor, refuse or a model with a per-pixel form, not "
+                      "'{}'",
+                      o.per_pixel_fallback));
+    }
+    shading.per_pixel_rule = Rule::fallback;
+    shading.per_pixel_fallback = *model;
+  }
+}
+
 void add_common_options(CLI::App& sub, CommonCliOptions& o) {
   sub.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
   sub.add_option("--width", o.width, "image width in pixels (default 1024, at most 16384)");
@@ -19,7 +47,15 @@ void add_common_options(CLI::App& sub, CommonCliOptions& o) {
   sub.add_option("--source", o.source, "coefficient source: exact (default), paper_closed_form, paper_fit");
   o.shininess_opt = sub.add_option("--shininess", o.shininess,
                                    "Blinn-Phong exponent n for every material, overriding the file (1..10000)");
-  sub.add_flag("--normalize", o.normalize, "multiply the specular lobe by (n+2)/(2 pi) (default: unnormalised)");
+  sub.add_option("--shading", o.shading,
+                 "gltf (default): the glTF metallic-roughness material with the model's lobe as its normalised "
+                 "distribution D; paper: Lambert plus the lobe added unweighted, as the paper's Fig. 8");
+  sub.add_option("--per-pixel-fallback", o.per_pixel_fallback,
+                 "a material whose roughness texture drives n per pixel, under a model without a per-pixel form: "
+                 "shade it with this model (default f_comb_minimax), 'factor' (the model at roughnessFactor's n, "
+                 "the texture ignored) or 'refuse'");
+  sub.add_flag("--normalize", o.normalize,
+               "--shading paper: multiply the specular lobe by (n+2)/(2 pi) (default: unnormalised)");
   sub.add_option("--light-dir", o.light_dir,
                  "x,y,z: one white directional light shining FROM this world direction, replacing the file's");
   o.light_intensity_opt =

@@ -10,6 +10,7 @@
 #include "models/coeff_source.hpp"
 #include "render/frame_setup.hpp"
 #include "image/tone_mapping.hpp"
+#include "shading/shading_plan.hpp"
 
 namespace fcomb::render {
 
@@ -30,6 +31,8 @@ struct CommonCliOptions {
   double ambient = kDefaultAmbient;
   double exposure = 0.0;
   std::string tonemap = to_string(kDefaultToneMap);
+  std::string shading = "gltf";
+  std::string per_pixel_fallback = "f_comb_minimax";
   bool normalize = false;
   bool validation = false;
   bool verbose = false;
@@ -47,6 +50,11 @@ FrameOptions frame_options(const CommonCliOptions& o);
 CoeffSource coeff_source(const CommonCliOptions& o);
 std::optional<uint32_t> requested_samples(const CommonCliOptions& o);
 std::optional<double> shininess_override(const CommonCliOptions& o);
+// --shading gltf|paper; InputError naming the option otherwise.
+ShadingMode shading_mode(const CommonCliOptions& o);
+// --per-pixel-fallback MODEL|factor|refuse into `shading`; InputError naming the option for anything else or a model
+// without a per-pixel form.
+void apply_per_pixel_rule(const CommonCliOptions& o, ShadingOptions& shading);
 // --exposure (finite, within +-kMaxExposureStops) and --tonemap; InputError naming the option otherwise.
 DisplayTransform display_transform(const CommonCliOptions& o);
 

@@ -127,12 +127,11 @@ nlohmann::json plan_json(const Scene& scene, const ShadingPlan& plan) {
                                  : m.alpha_mode == AlphaMode::blend ? "BLEND (drawn opaque)"
                                                                     : "OPAQUE";
     materials[i]["double_sided"] = m.double_sided;
+    materials[i]["metallic"] = m.metallic;
+    if (!plan.model_replaced[i].empty()) materials[i]["model_replaced"] = plan.model_replaced[i];
   }
-  return {{"pipelines", pipelines},
-          {"variants", variants},
-          {"coefficient_sets", sets},
-          {"materials", materials},
-          {"warnings", plan.warnings}};
+  return {{"mode", to_string(plan.shading)}, {"pipelines", pipelines}, {"variants", variants},
+          {"coefficient_sets", sets},        {"materials", materials}, {"warnings", plan.warnings}};
 }
 
 nlohmann::json device_json(const vk::Device& device) {

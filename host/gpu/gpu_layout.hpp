@@ -62,6 +62,7 @@ struct alignas(16) Material {
   float emissive[4];     // rgb emissiveFactor; a = alphaCutoff
   float factors[4];      // baseColorFactor alpha, roughnessFactor, normalTexture.scale, occlusionTexture.strength
   uint32_t flags[4];     // x = 1: --normalize (the per-pixel specular scale is (n + 2) / 2)
+  float pbr[4];          // the glTF shading mode's: x = metallicFactor
   UvTransform uv[kTextureSlots];
 };
 static_assert(offsetof(Material, base_color) == 0);
@@ -70,8 +71,9 @@ static_assert(offsetof(Material, brdf) == 64);
 static_assert(offsetof(Material, emissive) == 80);
 static_assert(offsetof(Material, factors) == 96);
 static_assert(offsetof(Material, flags) == 112);
-static_assert(offsetof(Material, uv) == 128);
-static_assert(sizeof(Material) == 128 + 32 * kTextureSlots);
+static_assert(offsetof(Material, pbr) == 128);
+static_assert(offsetof(Material, uv) == 144);
+static_assert(sizeof(Material) == 144 + 32 * kTextureSlots);
 
 // binding 2, storage, std430: one per draw instance.
 struct alignas(16) Draw {

@@ -96,6 +96,7 @@ const vk::GraphicsPipeline& Renderer::pipeline(const DrawVariant& v) {
   d.front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   d.spec.add(0, static_cast<int32_t>(v.model.glsl_id));           // FCOMB_MODEL
   if (featured) d.spec.add(1, static_cast<int32_t>(v.features));  // FCOMB_FEATURES
+  d.spec.add(2, static_cast<int32_t>(v.shading));                 // FCOMB_SHADING
   auto p = featured ? std::make_unique<vk::GraphicsPipeline>(device_, textured_layout_, targets_.pass(),
                                                              textured_vertex_, textured_fragment_, d)
                     : std::make_unique<vk::GraphicsPipeline>(device_, layout_, targets_.pass(), vertex_, fragment_, d);

@@ -85,8 +85,7 @@ class Renderer {
   vk::ShaderModule fragment_;
   vk::ShaderModule textured_vertex_;
   vk::ShaderModule textured_fragment_;
-  std::map<std::tuple<int, uint32_t, uint32_t>, std::pair<DrawVariant, std::unique_ptr<vk::GraphicsPipeline>>>
-      pipelines_;
+  std::map<decltype(DrawVariant{}.key()), std::pair<DrawVariant, std::unique_ptr<vk::GraphicsPipeline>>> pipelines_;
   std::optional<vk::TimestampQueries> timestamps_;
   double pending_pipeline_ms_ = 0.0;
 };

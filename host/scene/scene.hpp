@@ -62,12 +62,13 @@ struct Material {
   glm::vec3 base_color{1.0f};  // linear, from pbrMetallicRoughness.baseColorFactor
   float alpha = 1.0f;          // baseColorFactor's alpha (used by MASK; BLEND renders opaque, docs/rendering.md)
   double roughness = 1.0;      // glTF roughnessFactor, default 1
+  double metallic = 1.0;       // glTF metallicFactor, default 1 (the glTF shading mode reads it)
   glm::vec3 emissive{0.0f};    // emissiveFactor
   AlphaMode alpha_mode = AlphaMode::opaque;
   float alpha_cutoff = 0.5f;
   bool double_sided = false;                             // false: back faces are culled
   std::optional<TextureRef> base_color_texture;          // sRGB
-  std::optional<TextureRef> metallic_roughness_texture;  // roughness in G, linear
+  std::optional<TextureRef> metallic_roughness_texture;  // roughness in G, metalness in B, linear
   std::optional<TextureRef> normal_texture;              // tangent space, linear
   std::optional<TextureRef> emissive_texture;            // sRGB
   std::optional<TextureRef> occlusion_texture;           // R, linear

@@ -245,6 +245,8 @@ Material read_material(const tinygltf::Material& m, std::size_t index) {
   }
   if (!std::isfinite(pbr.roughnessFactor)) throw InputError(what + ": roughnessFactor is not finite");
   out.roughness = std::clamp(pbr.roughnessFactor, 0.0, 1.0);
+  if (!std::isfinite(pbr.metallicFactor)) throw InputError(what + ": metallicFactor is not finite");
+  out.metallic = std::clamp(pbr.metallicFactor, 0.0, 1.0);
   if (m.extras.IsObject() && m.extras.Has("fcomb")) {
     const tinygltf::Value& f = m.extras.Get("fcomb");
     if (!f.IsObject()) throw InputError(what + ": extras.fcomb must be an object");

@@ -1,5 +1,8 @@
 #include "shading/material_features.hpp"
 
+#include <bit>
+#include <iterator>
+
 #include "gpu/lobe_params.hpp"
 
 namespace fcomb::render {
@@ -7,9 +10,10 @@ namespace fcomb::render {
 std::string feature_names(uint32_t f) {
   static constexpr const char* kNames[] = {"base_color_texture", "roughness_texture", "normal_texture",
                                            "emissive_texture",   "occlusion_texture", "alpha_mask",
-                                           "vertex_color",       "tangents"};
+                                           "vertex_color",       "tangents",          "metallic_texture"};
+  static_assert(std::size(kNames) == std::bit_width(feature::kAll));
   std::string out;
-  for (uint32_t bit = 0; bit < 8; ++bit) {
+  for (uint32_t bit = 0; bit < std::size(kNames); ++bit) {
     if (f & (1u << bit)) out += (out.empty() ? "" : "+") + std::string(kNames[bit]);
   }
   return out.empty() ? "none" : out;
@@ -33,8 +37,9 @@ bool has_per_pixel_shininess(const ShadingModel& model) {
   return false;  // unreachable: no default, so -Werror=switch makes every new Model choose
 }
 
-uint32_t draw_features(const Material& m, bool per_pixel_n, const MeshPrimitive& p) {
+uint32_t draw_features(const Material& m, bool per_pixel_n, bool metallic, const MeshPrimitive& p) {
   uint32_t f = 0;
+  if (m.metallic_roughness_texture && metallic) f |= feature::kMetallicTexture;
   if (m.base_color_texture) f |= feature::kBaseColorTexture;
   if (m.metallic_roughness_texture && per_pixel_n) f |= feature::kRoughnessTexture;
   if (m.normal_texture) f |= feature::kNormalTexture;

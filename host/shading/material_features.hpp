@@ -19,8 +19,9 @@ inline constexpr uint32_t kEmissiveTexture = 1u << 3;
 inline constexpr uint32_t kOcclusionTexture = 1u << 4;
 inline constexpr uint32_t kAlphaMask = 1u << 5;
 inline constexpr uint32_t kVertexColor = 1u << 6;
-inline constexpr uint32_t kTangents = 1u << 7;  // normal map frame from TANGENT (else from derivatives)
-inline constexpr uint32_t kAll = (1u << 8) - 1;
+inline constexpr uint32_t kTangents = 1u << 7;         // normal map frame from TANGENT (else from derivatives)
+inline constexpr uint32_t kMetallicTexture = 1u << 8;  // glTF shading: metalness from metallicRoughnessTexture.b
+inline constexpr uint32_t kAll = (1u << 9) - 1;
 }  // namespace feature
 
 // "base_color_texture+alpha_mask", or "none".
@@ -32,9 +33,10 @@ std::string feature_names(uint32_t features);
 // host-solved parameters per material.
 bool has_per_pixel_shininess(const ShadingModel& model);
 
-// The features of one draw: the material's (per_pixel_n: whether its roughness texture drives n) and the
-// primitive's attributes (vertex colours; tangents when a normal texture uses them).
-uint32_t draw_features(const Material& material, bool per_pixel_n, const MeshPrimitive& primitive);
+// The features of one draw: the material's (per_pixel_n: whether its roughness texture drives n; metallic: whether
+// its metallic-roughness texture's B channel is read, the glTF shading mode) and the primitive's attributes (vertex
+// colours; tangents when a normal texture uses them).
+uint32_t draw_features(const Material& material, bool per_pixel_n, bool metallic, const MeshPrimitive& primitive);
 
 // back_mirrored: the back faces of a mirrored instance (negative determinant), whose winding is clockwise.
 enum class Culling : uint32_t { none = 0, back = 1, back_mirrored = 2 };

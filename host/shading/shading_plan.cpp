@@ -9,8 +9,18 @@
 
 namespace fcomb::render {
 
+const char* to_string(ShadingMode m) { return m == ShadingMode::gltf ? "gltf" : "paper"; }
+
+std::optional<ShadingMode> parse_shading_mode(const std::string& name) {
+  if (name == "gltf") return ShadingMode::gltf;
+  if (name == "paper") return ShadingMode::paper;
+  return std::nullopt;
+}
+
 ShadingPlan plan_shading(const Scene& scene, const ShadingOptions& o) {
   ShadingPlan plan;
+  plan.shading = o.shading;
+  const bool gltf = o.shading == ShadingMode::gltf;
   for (const Material& m : scene.materials) {
     ShadingModel model = o.default_model;
     if (!o.force_model && m.model) {
@@ -23,7 +33,32 @@ ShadingPlan plan_shading(const Scene& scene, const ShadingOptions& o) {
     }
     const Shininess n = material_shininess(m, o.shininess);
     plan.shininess.push_back(n);
+    std::string replaced;
+    if (m.metallic_roughness_texture && n.origin == ShininessOrigin::roughness && !has_per_pixel_shininess(model) &&
+        !model.is_brdf()) {
+      if (o.per_pixel_rule == ShadingOptions::PerPixelRule::refuse) {
+        throw InputError(fmt::format(
+            "material '{}': {} has no per-pixel form for its metallicRoughnessTexture (choose a model that has one, "
+            "or --per-pixel-fallback MODEL or factor)",
+            m.name, model.name));
+      }
+      if (o.per_pixel_rule == ShadingOptions::PerPixelRule::fallback && o.per_pixel_fallback) {
+        replaced = model.name;
+        plan.warnings.push_back(
+            fmt::format("material '{}': {} has no per-pixel form; its roughness texture is shaded "
+                        "with {} (--per-pixel-fallback)",
+                        m.name, model.name, o.per_pixel_fallback->name));
+        model = *o.per_pixel_fallback;
+      }
+    }
+    plan.model_replaced.push_back(replaced);
     if (o.max_error) model = *parse_shading_model(to_string(cheapest_within_budget(*o.max_error, n.n, o.costs).model));
+    if (gltf && (model.is_brdf() || model.reference == Model::phong)) {
+      throw InputError(fmt::format(
+          "material '{}': {} is not a distribution of half vectors ({}), so it cannot be the glTF material's D term: "
+          "render it with --shading paper",
+          m.name, model.name, model.is_brdf() ? "a whole BRDF with its own Fresnel" : "its cosine is R.V"));
+    }
     // Exact equality of n is the right key: the same n from two materials gives bit-identical coefficients.
     auto it = std::find_if(plan.sets.begin(), plan.sets.end(),
                            [&](const CoefficientSet& s) { return s.model == model && s.n == n.n; });
@@ -55,6 +90,7 @@ ShadingPlan plan_shading(const Scene& scene, const ShadingOptions& o) {
     g.factors[2] = m.normal_texture ? m.normal_texture->scale : 1.0f;
     g.factors[3] = m.occlusion_texture ? m.occlusion_texture->scale : 1.0f;
     g.flags[0] = o.normalize ? 1u : 0u;
+    g.pbr[0] = static_cast<float>(m.metallic);
     const std::optional<TextureRef>* refs[gpu_layout::kTextureSlots] = {
         &m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture, &m.emissive_texture,
         &m.occlusion_texture};
@@ -88,8 +124,8 @@ ShadingPlan plan_shading(const Scene& scene, const ShadingOptions& o) {
   for (const DrawInstance& d : scene.instances) {
     const Material& m = scene.materials[d.material];
     DrawVariant v{plan.sets[plan.material_set[d.material]].model,
-                  draw_features(m, plan.per_pixel_n[d.material], scene.primitives[d.primitive]),
-                  draw_culling(m, glm::determinant(glm::dmat3(d.world)) < 0.0)};
+                  draw_features(m, plan.per_pixel_n[d.material], gltf, scene.primitives[d.primitive]),
+                  draw_culling(m, glm::determinant(glm::dmat3(d.world)) < 0.0), o.shading};
     per_instance.push_back(v);
     const MeshPrimitive& prim = scene.primitives[d.primitive];
     for (const std::optional<TextureRef>* r : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture,

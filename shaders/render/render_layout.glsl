@@ -11,6 +11,9 @@
 #define RENDER_LIGHT_SPOT 2
 // FCOMB_MODEL's value for shade.frag's flat measurement pass (host/gpu/gpu_layout.hpp kFlatFragmentId).
 #define RENDER_FLAT_FRAGMENT_ID 101
+// FCOMB_SHADING's values (host/shading/shading_plan.hpp, ShadingMode).
+#define RENDER_SHADING_PAPER 0
+#define RENDER_SHADING_GLTF 1
 
 struct RenderLight {
   vec4 position;   // xyz world position; w = type
@@ -42,6 +45,7 @@ struct RenderMaterial {
   vec4 emissive;    // rgb emissiveFactor; a = alphaCutoff
   vec4 factors;     // baseColorFactor alpha, roughnessFactor, normal scale, occlusion strength
   uvec4 flags;      // x = 1: --normalize
+  vec4 pbr;         // glTF shading: x = metallicFactor
   RenderUvTransform uv[RENDER_TEXTURE_SLOTS];  // base colour, metallic-roughness, normal, emissive, occlusion
 };
 

@@ -1,5 +1,6 @@
 // Lambert diffuse plus one fcomb specular model, chosen by the FCOMB_MODEL specialization constant: one pipeline per
-// model, so the switch in fcomb_specular folds to that model's code. Materials without textures (and draws without
+// model, so the switch in fcomb_specular folds to that model's code. FCOMB_SHADING picks how the terms combine: the
+// paper's (below) or the glTF metallic-roughness material (shade_common.glsl, shade_lights_gltf). Materials without textures (and draws without
 // vertex colours or alpha masks) use this shader; the others shade_textured.frag. The lobe's coefficients come from the
 // Materials SSBO (host-computed per (model, n)); nothing is solved per pixel.
 //   radiance = ambient * base + emissive + sum_lights E * [ base / pi * max(N.L, 0) + s * F(c) / pi * (N.L > 0) ]
@@ -17,6 +18,7 @@
 #include "fcomb/lobe.glsl"
 
 layout(constant_id = 0) const int FCOMB_MODEL = FCOMB_MODEL_F_COMB;
+layout(constant_id = 2) const int FCOMB_SHADING = 0;  // RENDER_SHADING_PAPER (render_layout.glsl)
 
 #include "shade_common.glsl"
 
@@ -44,7 +46,8 @@ void main() {
 
   RenderMaterial m = materials[pc.material];
   vec3 base = m.base_color.rgb;
-  vec3 color = frame.ambient.rgb * base + m.emissive.rgb;
-  color += shade_lights(N, V, v_world, base, m.lobe, m.brdf, m.base_color.a);
+  vec3 ambient = FCOMB_SHADING == RENDER_SHADING_GLTF ? ambient_gltf(N, V, base, m.pbr.x) : frame.ambient.rgb * base;
+  vec3 color = ambient + m.emissive.rgb;
+  color += shade_material(N, V, v_world, base, m.pbr.x, m.lobe, m.brdf, m.base_color.a);
   out_color = vec4(color, 1.0);
 }

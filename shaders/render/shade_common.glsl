@@ -1,10 +1,12 @@
-// What shade.frag and shade_textured.frag share: the light arriving at a point, and one light's diffuse + specular
-// term (the formula at the top of shade.frag). The including shader declares FCOMB_MODEL.
+// What shade.frag and shade_textured.frag share: the light arriving at a point, and the lights' diffuse + specular
+// sum in either shading mode (the formulas at the top of shade.frag). The including shader declares FCOMB_MODEL and
+// FCOMB_SHADING.
 #ifndef FCOMB_RENDER_SHADE_COMMON_GLSL
 #define FCOMB_RENDER_SHADE_COMMON_GLSL
 
 #include "fcomb/brdf.glsl"
 #include "fcomb/fcomb.glsl"
+#include "fcomb/microfacet.glsl"
 #include "render_layout.glsl"
 
 const float kInvPi = 0.31830988618379067;
@@ -63,6 +65,47 @@ vec3 shade_lights(vec3 N, vec3 V, vec3 p, vec3 base, FcombLobe lobe, vec4 brdf, 
     }
   }
   return color;
+}
+
+// The glTF metallic-roughness material with the model's lobe as D (fcomb/microfacet.glsl): the sum over the lights
+// of E N.L [(1 - F) (1 - metallic) base / pi + F D V], F0 = mix(0.04, base, metallic) (glTF 2.0, Appendix B).
+// n = lobe.shape.x (per pixel where the caller set it). N.V is clamped to 1e-4 so grazing and back-facing views
+// (a normal map tilting N away from V) keep V finite.
+vec3 shade_lights_gltf(vec3 N, vec3 V, vec3 p, vec3 base, float metallic, FcombLobe lobe) {
+  vec3 f0 = mix(vec3(0.04), base, metallic);
+  vec3 c_diff = base * (1.0 - metallic);
+  float NdotV = clamp(dot(N, V), 1e-4, 1.0);
+  vec3 color = vec3(0.0);
+  for (uint i = 0u; i < frame.counts.x; ++i) {
+    vec3 L;
+    vec3 E;
+    light_at(frame.lights[i], p, L, E);
+    float NdotL = dot(N, L);
+    if (NdotL > 0.0) {
+      vec3 h = L + V;
+      float h2 = dot(h, h);
+      vec3 H = h2 > 1e-20 ? h * inversesqrt(h2) : N;  // L = -V: no half vector; N.H = 1 is then cut by N.L = 0
+      vec3 F = fcomb_fresnel_schlick(f0, dot(V, H));
+      float DV = fcomb_distribution(FCOMB_MODEL, dot(N, H), lobe) *
+                 fcomb_visibility_beckmann(NdotL, NdotV, lobe.shape.x);
+      color += E * (NdotL * ((vec3(1.0) - F) * c_diff * kInvPi + F * DV));
+    }
+  }
+  return color;
+}
+
+// The constant ambient radiance's reflection in the glTF mode: a uniform environment of radiance A reflects
+// A (c_diff + R_s), with R_s the specular's directional albedo; R_s is taken as Fresnel at N.V, which ignores the
+// roughness (too bright on rough dielectrics at grazing angles). With occlusion, both terms are scaled by it.
+vec3 ambient_gltf(vec3 N, vec3 V, vec3 base, float metallic) {
+  vec3 f0 = mix(vec3(0.04), base, metallic);
+  return frame.ambient.rgb * (base * (1.0 - metallic) + fcomb_fresnel_schlick(f0, max(dot(N, V), 0.0)));
+}
+
+// Either mode's lights, by FCOMB_SHADING (a specialization constant: each pipeline holds one).
+vec3 shade_material(vec3 N, vec3 V, vec3 p, vec3 base, float metallic, FcombLobe lobe, vec4 brdf, float s) {
+  if (FCOMB_SHADING == RENDER_SHADING_GLTF) return shade_lights_gltf(N, V, p, base, metallic, lobe);
+  return shade_lights(N, V, p, base, lobe, brdf, s);
 }
 
 #endif  // FCOMB_RENDER_SHADE_COMMON_GLSL

@@ -8,7 +8,8 @@
 //            per-pixel form (n alone, or the minimax block from fcomb_f_comb_minimax_from_n);
 //   N      : normalTexture in tangent space, scaled in xy by normalTexture.scale; the frame is TANGENT's when the
 //            primitive has one, else built per pixel from the derivatives of position and uv (docs/rendering.md);
-//   radiance = ambient * base * occlusion + emissiveFactor * emissiveTexture + the lights' sum (shade.frag).
+//   metallic: glTF shading: metallicFactor * metallicRoughnessTexture.b;
+//   radiance = ambient term * occlusion + emissiveFactor * emissiveTexture + the lights' sum (shade.frag).
 #version 450
 #extension GL_GOOGLE_include_directive : require
 
@@ -16,6 +17,7 @@
 
 layout(constant_id = 0) const int FCOMB_MODEL = FCOMB_MODEL_F_COMB;
 layout(constant_id = 1) const int FCOMB_FEATURES = 0;
+layout(constant_id = 2) const int FCOMB_SHADING = 0;  // RENDER_SHADING_PAPER (render_layout.glsl)
 
 #include "material_features.glsl"
 #include "shade_common.glsl"
@@ -43,16 +45,41 @@ vec2 slot_uv(RenderUvTransform t) {
   return vec2(dot(t.row0.xyz, uv), dot(t.row1.xyz, uv));
 }
 
+// Screen-space derivatives of both TEXCOORD sets, taken from the varyings at the top of main(). Every texture is
+// sampled with explicit gradients made from these: on lavapipe (Mesa 22.3) a storage-buffer load returns 0 in a
+// quad's helper lanes, so the implicit derivatives of a uv computed with the Materials buffer's transform jump at
+// every triangle edge and the mip level with them (lines along the edges of every mipmapped texture; the repro,
+// with no fcomb code, is tests/render/mip_repro/). The GLSL specification has helper invocations execute the same
+// code, loads included, so this is the driver's fault; the gradients work on any driver.
+vec2 g_dx0;
+vec2 g_dy0;
+vec2 g_dx1;
+vec2 g_dy1;
+
+// The slot's uv derivatives along x (columns 0) and y (1): the varying's, through the transform's linear part
+// (exact: KHR_texture_transform is affine).
+mat2 slot_gradients(RenderUvTransform t) {
+  bool second = t.row0.w > 0.5;
+  mat2 linear = mat2(t.row0.x, t.row1.x, t.row0.y, t.row1.y);
+  return mat2(linear * (second ? g_dx1 : g_dx0), linear * (second ? g_dy1 : g_dy0));
+}
+
+vec4 sample_slot(sampler2D s, RenderUvTransform t) {
+  mat2 g = slot_gradients(t);
+  return textureGrad(s, slot_uv(t), g[0], g[1]);
+}
+
 // The normal map's frame without TANGENT, per pixel from the screen-space derivatives of position and uv (the idea
 // of C. Schüler, "Normal Mapping Without Precomputed Tangents", ShaderX5, 2006): dp = P_u du + P_v dv along x and y
 // solved for P_u and P_v. The solve keeps the sign of the uv Jacobian's determinant, so the frame does not depend on
 // the framebuffer's y direction (Vulkan's runs down, GL's up). Bitangent: glTF's normal textures have +Y up in the
 // image, where v grows downwards, so B is -P_v. Both are made orthogonal to N.
-mat3 derivative_frame(vec3 N, vec3 p, vec2 uv) {
+// duv: the uv's derivatives along x and y (slot_gradients).
+mat3 derivative_frame(vec3 N, vec3 p, mat2 duv) {
   vec3 dp1 = dFdx(p);
   vec3 dp2 = dFdy(p);
-  vec2 duv1 = dFdx(uv);
-  vec2 duv2 = dFdy(uv);
+  vec2 duv1 = duv[0];
+  vec2 duv2 = duv[1];
   float det = duv1.x * duv2.y - duv2.x * duv1.y;
   float sgn = det < 0.0 ? -1.0 : 1.0;
   vec3 T = (dp1 * duv2.y - dp2 * duv1.y) * sgn;  // along P_u
@@ -73,14 +100,19 @@ void main() {
     out_color = vec4(m.base_color.rgb, 1.0);
     return;
   }
-  // Every texture read comes first, in uniform control flow (implicit derivatives), before any discard.
-  vec4 base_texel = has(FEATURE_BASE_COLOR_TEXTURE) ? texture(base_color_texture, slot_uv(m.uv[0])) : vec4(1.0);
-  float roughness_texel = has(FEATURE_ROUGHNESS_TEXTURE) ? texture(metallic_roughness_texture, slot_uv(m.uv[1])).g
-                                                         : 1.0;
-  vec2 normal_uv = slot_uv(m.uv[2]);
-  vec3 normal_texel = has(FEATURE_NORMAL_TEXTURE) ? texture(normal_texture, normal_uv).xyz : vec3(0.5, 0.5, 1.0);
-  vec3 emissive_texel = has(FEATURE_EMISSIVE_TEXTURE) ? texture(emissive_texture, slot_uv(m.uv[3])).rgb : vec3(1.0);
-  float occlusion_texel = has(FEATURE_OCCLUSION_TEXTURE) ? texture(occlusion_texture, slot_uv(m.uv[4])).r : 1.0;
+  // Every derivative comes first, in uniform control flow, before any discard; the reads then use them.
+  g_dx0 = dFdx(v_uv0);
+  g_dy0 = dFdy(v_uv0);
+  g_dx1 = dFdx(v_uv1);
+  g_dy1 = dFdy(v_uv1);
+  vec4 base_texel = has(FEATURE_BASE_COLOR_TEXTURE) ? sample_slot(base_color_texture, m.uv[0]) : vec4(1.0);
+  vec4 metallic_roughness_texel = has(FEATURE_ROUGHNESS_TEXTURE) || has(FEATURE_METALLIC_TEXTURE)
+                                      ? sample_slot(metallic_roughness_texture, m.uv[1])
+                                      : vec4(1.0);
+  float roughness_texel = metallic_roughness_texel.g;
+  vec3 normal_texel = has(FEATURE_NORMAL_TEXTURE) ? sample_slot(normal_texture, m.uv[2]).xyz : vec3(0.5, 0.5, 1.0);
+  vec3 emissive_texel = has(FEATURE_EMISSIVE_TEXTURE) ? sample_slot(emissive_texture, m.uv[3]).rgb : vec3(1.0);
+  float occlusion_texel = has(FEATURE_OCCLUSION_TEXTURE) ? sample_slot(occlusion_texture, m.uv[4]).r : 1.0;
 
   vec4 vertex_color = has(FEATURE_VERTEX_COLOR) ? v_color : vec4(1.0);
   vec3 base = m.base_color.rgb * base_texel.rgb * vertex_color.rgb;
@@ -102,7 +134,7 @@ void main() {
       T = t2 > 1e-20 ? T * inversesqrt(t2) : vec3(0.0);
       frame_tbn = mat3(T, cross(N, T) * v_tangent.w, N);
     } else {
-      frame_tbn = derivative_frame(N, v_world, normal_uv);
+      frame_tbn = derivative_frame(N, v_world, slot_gradients(m.uv[2]));
     }
     vec3 mapped = frame_tbn * t;
     float m2 = dot(mapped, mapped);
@@ -125,8 +157,10 @@ void main() {
     s = m.flags.x != 0u ? (pn + 2.0) * 0.5 : 1.0;
   }
 
-  vec3 color = frame.ambient.rgb * base * mix(1.0, occlusion_texel, m.factors.w) + m.emissive.rgb * emissive_texel;
-  color += shade_lights(N, V, v_world, base, lobe, m.brdf, s);
+  float metallic = m.pbr.x * (has(FEATURE_METALLIC_TEXTURE) ? metallic_roughness_texel.b : 1.0);
+  vec3 ambient = FCOMB_SHADING == RENDER_SHADING_GLTF ? ambient_gltf(N, V, base, metallic) : frame.ambient.rgb * base;
+  vec3 color = ambient * mix(1.0, occlusion_texel, m.factors.w) + m.emissive.rgb * emissive_texel;
+  color += shade_material(N, V, v_world, base, metallic, lobe, m.brdf, s);
   // After every derivative (the frame above): MASK drops the fragment.
   if (has(FEATURE_ALPHA_MASK) && alpha < m.emissive.a) discard;
   out_color = vec4(color, 1.0);

@@ -46,10 +46,11 @@ class RenderTest : public fcomb::test::LavapipeTest {
     ShadingPlan plan;
   };
   Rendered render(const Scene& scene, const std::string& model, uint32_t size, VkSampleCountFlagBits samples,
-                  FrameOptions options = {}) {
+                  FrameOptions options = {}, ShadingMode mode = ShadingMode::paper) {
     options.width = size;
     options.height = size;
     ShadingOptions shading;
+    shading.shading = mode;
     shading.default_model = *parse_shading_model(model);
     shading.force_model = true;
     Rendered r{{}, prepare_frame(scene, options), plan_shading(scene, shading)};

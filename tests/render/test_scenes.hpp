@@ -84,6 +84,7 @@ struct QuadTexture {
 struct QuadSceneDesc {
   std::array<double, 4> base_color{1.0, 1.0, 1.0, 1.0};
   double roughness = 0.5;
+  double metallic = 0.0;              // metallicFactor
   std::optional<double> shininess{};  // extras.fcomb.shininess
   std::array<double, 3> emissive{0.0, 0.0, 0.0};
   std::optional<QuadTexture> base_color_texture{};

@@ -237,7 +237,7 @@ QuadScene quad_scene(const QuadSceneDesc& d) {
     return info;
   };
   json pbr = {{"baseColorFactor", {d.base_color[0], d.base_color[1], d.base_color[2], d.base_color[3]}},
-              {"metallicFactor", 0.0},
+              {"metallicFactor", d.metallic},
               {"roughnessFactor", d.roughness}};
   if (d.base_color_texture) pbr["baseColorTexture"] = texture(*d.base_color_texture);
   if (d.metallic_roughness_texture) pbr["metallicRoughnessTexture"] = texture(*d.metallic_roughness_texture);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <random>
 
 #include "render/gpu_textures.hpp"
 #include "scene/input_error.hpp"
@@ -345,6 +346,122 @@ TEST_F(TextureRenderTest, TrilinearFilteringReadsTheMipChain) {
   EXPECT_LT(tri_hi, 0.55);
   EXPECT_GT(dark, 5u);
   EXPECT_GT(bright, 5u);
+}
+
+// Magnified (16 texels over ~100 pixels, LOD < 0), a texture with mips must render as the same texture without:
+// both sample level 0. On lavapipe the implicit derivatives of a uv computed from the Materials buffer broke at
+// every triangle edge (helper lanes read the buffer as 0; tests/render/mip_repro/), which gave lines along the 12 x 12
+// mesh's edges (max difference 0.5 in the old shader); the shader now samples with the varyings' gradients. Held
+// for the base colour and the per-pixel roughness, with 1 and 4 samples, and through a texture transform.
+TEST_F(TextureRenderTest, MagnifiedMipmappedTextureEqualsTheUnmipmappedOne) {
+  std::mt19937 rng(11);
+  TestImage noise = TestImage::solid(16, 16, {0, 0, 0, 255});
+  for (uint32_t y = 0; y < 16; ++y) {
+    for (uint32_t x = 0; x < 16; ++x) {
+      const auto v = static_cast<uint8_t>(rng() % 256);
+      noise.set(x, y, {v, static_cast<uint8_t>(255 - v), static_cast<uint8_t>(rng() % 256), 255});
+    }
+  }
+  for (bool transformed : {false, true}) {
+    auto desc = [&](int min_filter) {
+      QuadSceneDesc d;
+      d.subdivisions = 12;
+      d.base_color_texture = QuadTexture{noise, 9729, min_filter};
+      d.metallic_roughness_texture = QuadTexture{noise, 9729, min_filter};
+      if (transformed) {
+        d.base_color_texture->transform_scale = std::array<double, 2>{0.5, 0.75};
+        d.base_color_texture->transform_offset = std::array<double, 2>{0.25, 0.125};
+      }
+      return d;
+    };
+    const Scene mipmapped = load_quad(desc(9987), "mipmapped.gltf");  // LINEAR_MIPMAP_LINEAR
+    const Scene level0 = load_quad(desc(9729), "level0.gltf");        // LINEAR: no mips
+    for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
+      const FloatImage a = render(mipmapped, "blinn_phong", 128, samples).image;
+      const FloatImage b = render(level0, "blinn_phong", 128, samples).image;
+      EXPECT_LE(max_abs_diff(a, b), 1e-6) << "samples " << samples << (transformed ? ", transformed" : "");
+    }
+  }
+}
+
+// The glTF shading mode at the quad's centre, where N = V = L (light and camera straight on): H = N, so c = 1, F = F0,
+// V = 1/4 and D = (n + 2) / (2 pi) F_model(1); with the default light (radiance pi) the pixel is
+// (1 - F0)(1 - metallic) base + F0 (n + 2) / 8 F_model(1). roughnessFactor 0.5: alpha = 0.25, n = 2 / alpha^2 - 2 = 30.
+// A dielectric keeps its diffuse colour and a 0.04 highlight; a metal has no diffuse and a highlight in its base
+// colour, and is dark away from the highlight where the dielectric is not.
+TEST_F(TextureRenderTest, GltfShadingIsTheMetallicRoughnessMaterial) {
+  FrameOptions no_ambient;
+  no_ambient.ambient = 0.0;
+  const double n = 30.0;
+  for (const char* model : {"blinn_phong", "f_comb", "fast_pow"}) {
+    for (double metallic : {0.0, 1.0}) {
+      QuadSceneDesc d;
+      d.base_color = {0.8, 0.4, 0.2, 1.0};
+      d.roughness = 0.5;
+      d.metallic = metallic;
+      const Scene scene = load_quad(d, "pbr.gltf");
+      const Rendered r = render(scene, model, kSize, VK_SAMPLE_COUNT_1_BIT, no_ambient, ShadingMode::gltf);
+      ASSERT_EQ(r.plan.shininess[0].n, n);
+      for (int c = 0; c < 3; ++c) {
+        const double base = d.base_color[static_cast<std::size_t>(c)];
+        const double f0 = metallic * base + (1.0 - metallic) * 0.04;
+        const double want = (1.0 - f0) * (1.0 - metallic) * base + f0 * (n + 2.0) / 8.0;
+        // The centre pixel's V is 0.5 pixel off the axis: c^30 there is 1 - 1e-4.
+        EXPECT_NEAR(channel(r.image, kSize / 2, kSize / 2, c), want, 2e-3 * want)
+            << model << ", metallic " << metallic << ", channel " << c;
+      }
+    }
+  }
+  // Away from a narrow highlight (roughness 0.2: n = 2 / 0.04^2 - 2 = 1248; the quad's corner is ~12 degrees of
+  // half-vector angle off, where c^n < 1e-20) only the diffuse is left: a dielectric's (1 - F0) base, a metal's 0.
+  for (double metallic : {0.0, 1.0}) {
+    QuadSceneDesc d;
+    d.base_color = {0.8, 0.4, 0.2, 1.0};
+    d.roughness = 0.2;
+    d.metallic = metallic;
+    const Rendered r =
+        render(load_quad(d, "pbr.gltf"), "f_comb", kSize, VK_SAMPLE_COUNT_1_BIT, no_ambient, ShadingMode::gltf);
+    const double corner = channel(r.image, 9, 9, 0);
+    EXPECT_NEAR(corner, (1.0 - metallic) * 0.96 * 0.8, 0.01) << "metallic " << metallic;
+  }
+}
+
+// The glTF mode refuses the models that are not a half-vector distribution, naming the way out.
+TEST_F(TextureRenderTest, GltfShadingRefusesModelsThatAreNotADistribution) {
+  const Scene scene = load_quad(QuadSceneDesc{}, "pbr.gltf");
+  for (const char* model : {"phong", "cook_torrance", "low_abc"}) {
+    ShadingOptions o;
+    o.shading = ShadingMode::gltf;
+    o.default_model = *parse_shading_model(model);
+    try {
+      plan_shading(scene, o);
+      ADD_FAILURE() << model << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--shading paper"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// A roughness texture under a model with no per-pixel form (f_comb): the rule decides, and the JSON says which.
+TEST_F(TextureRenderTest, PerPixelRuleFallsBackRefusesOrKeepsTheFactor) {
+  QuadSceneDesc d;
+  d.metallic_roughness_texture = QuadTexture{TestImage::solid(2, 2, {0, 128, 0, 255})};
+  const Scene scene = load_quad(d, "rough.gltf");
+  ShadingOptions o;
+  o.default_model = *parse_shading_model("f_comb");
+  o.per_pixel_rule = ShadingOptions::PerPixelRule::fallback;
+  o.per_pixel_fallback = *parse_shading_model("f_comb_minimax");
+  const ShadingPlan fallback = plan_shading(scene, o);
+  EXPECT_EQ(fallback.sets[fallback.material_set[0]].model.name, "f_comb_minimax");
+  EXPECT_TRUE(fallback.per_pixel_n[0]);
+  EXPECT_EQ(plan_json(scene, fallback)["materials"][0]["model_replaced"], "f_comb");
+  o.per_pixel_rule = ShadingOptions::PerPixelRule::factor;
+  const ShadingPlan factor = plan_shading(scene, o);
+  EXPECT_EQ(factor.sets[factor.material_set[0]].model.name, "f_comb");
+  EXPECT_FALSE(factor.per_pixel_n[0]);
+  EXPECT_FALSE(plan_json(scene, factor)["materials"][0].contains("model_replaced"));
+  o.per_pixel_rule = ShadingOptions::PerPixelRule::refuse;
+  EXPECT_THROW(plan_shading(scene, o), InputError);
 }
 
 // BLEND is drawn opaque (README, docs/rendering.md): the plan warns, the render JSON says so, and coverage is 1
