@@ -5,11 +5,17 @@ Mesa's release builds print no NIR or LLVM IR (NIR_DEBUG and GALLIVM_DEBUG exist
 llvmpipe keeps every compiled shader in its disk cache as the ELF object LLVM emitted (zstd-compressed after a
 small header). This tool runs `fcomb-core bench --quick` once with only the always-run kernels and once per
 requested kernel, each into its own fresh cache (MESA_SHADER_CACHE_DIR), takes the objects the second run added,
-disassembles them with objdump and counts what matters for cost on an 8-lane AVX2 target:
+disassembles them with objdump and counts what matters for cost on an 8-lane (256-bit) target:
 
   packed    8-lane float ops (v...ps)            scalar    one-lane float arithmetic (vaddss, vdivss, ...)
-  divisions vdivps (+ vdivss)                    blends    vblendvps (selects, and llvmpipe's execution masks)
+  divisions vdivps (+ vdivss)                    blends    vblendvps, vblendmps (selects, llvmpipe's exec masks)
   spills    ymm moves to or from the stack       total     every instruction in the object
+
+The code LLVM makes depends on the CPU it JITs for: on an AVX-512 CPU llvmpipe still runs 256-bit vectors, but
+EVEX encoding gives it 32 vector registers instead of AVX2's 16, so the same shader spills far less. Every summary
+therefore names its CPU kind (`cpu`: the ISA LLVM targeted, its vector registers, the CPU model), a committed file
+holds one entry per CPU kind (`runs`), --json replaces only this machine's kind, and counts are compared only with
+the committed entry of the same driver and CPU kind; where none exists the comparison is skipped, said, and passes.
 
 Usage:
   lavapipe_jit.py summary FCOMB_CORE --kernel NAME [--kernel NAME ...] [--asm-dir DIR] [--json FILE]
@@ -17,17 +23,20 @@ Usage:
       exit 1 when a kernel has more than N scalar float arithmetic instructions: the benchmark's arithmetic has
       been moved into llvmpipe's per-lane store loop (shaders/bench/keep_vector.glsl says why), so its timing
       would measure the store; with --against, also when a count moved more than 10 % from a committed summary
-      made by the same driver (the counts are deterministic for one Mesa and LLVM).
+      made by the same driver on the same CPU kind (the counts are deterministic for one Mesa, LLVM and CPU kind).
   lavapipe_jit.py fragment FCOMB --scene GLTF --model NAME [--model NAME ...] [--asm-dir DIR] [--json FILE]
                   [--against JSON]
-      the same counts for the renderer's fragment shader: `fcomb render GLTF --model NAME --samples 1` (64x64)
+      the same counts for the renderer's fragment shader: `fcomb render GLTF --model NAME --shading paper
+      --samples 1` (64x64)
       into a fresh cache per model; the objects every model's cache shares (the vertex shader) are dropped, what
       is left is that model's fragment shader (the lobe inside the light loop, with the material read and the
       rest of the shading). With --against, exit 1 when a count moved more than 10 % from a committed summary
-      made by the same driver.
+      made by the same driver on the same CPU kind.
+  lavapipe_jit.py cpu
+      print this machine's CPU kind as the summaries record it (JSON).
   lavapipe_jit.py table JSON DOC [--block NAME] [--check]
       write (or check) DOC's block between <!-- BEGIN generated:NAME --> and <!-- END generated:NAME -->
-      (NAME: jit, the default, or jit-fragment).
+      (NAME: jit, the default, or jit-fragment): one table per CPU kind in the file.
 Exit codes: 0 success, 1 a check failed, 2 bad usage or input (no zstd/objdump, the run failed), 77 skipped (the
 device is not llvmpipe, or its cache holds no ELF objects: another Mesa's cache format).
 """
@@ -37,6 +46,7 @@ import hashlib
 import json
 import os
 import pathlib
+import platform
 import re
 import shutil
 import subprocess
@@ -54,6 +64,71 @@ class Refused(Exception):
 
 class Skipped(Exception):
     """Not lavapipe or not its cache format (exit 77)."""
+
+
+def cpu_kind(cpuinfo="/proc/cpuinfo"):
+    """The CPU kind LLVM compiles llvmpipe's shaders for: the ISA it targets and how many vector registers that
+    gives it, and the CPU model. LLVM JITs for the host CPU (its features, not a fixed baseline), so on x86-64 the
+    CPU flags decide: AVX-512F with AVX-512VL means EVEX-encoded 256-bit code with 32 ymm registers."""
+    try:
+        text = pathlib.Path(cpuinfo).read_text(errors="replace")
+    except OSError:
+        text = ""
+    fields = {}
+    for line in text.splitlines():
+        key, _, value = line.partition(":")
+        fields.setdefault(key.strip(), value.strip())
+    flags = set(fields.get("flags", "").split())
+    model = fields.get("model name") or platform.processor() or "unknown"
+    if {"avx512f", "avx512vl"} <= flags:
+        isa, registers = "AVX-512", 32
+    elif "avx2" in flags:
+        isa, registers = "AVX2", 16
+    elif "avx" in flags:
+        isa, registers = "AVX", 16
+    else:
+        isa, registers = platform.machine() or "unknown", None
+    return {"isa": isa, "vector_registers": registers, "model": model}
+
+
+def registers_seen(lines):
+    """How many ymm registers the code names (the highest index + 1): the JIT code's own evidence of the kind."""
+    found = [int(m) for line in lines for m in re.findall(r"\bymm(\d+)\b", line)]
+    return max(found) + 1 if found else 0
+
+
+def same_kind(a, b):
+    return a is not None and b is not None and (a.get("isa"), a.get("vector_registers")) == (
+        b.get("isa"), b.get("vector_registers"))
+
+
+def kind_label(cpu):
+    if not cpu:
+        return "CPU kind not recorded"
+    regs = cpu.get("vector_registers")
+    return f"{cpu.get('isa')} ({regs} vector registers), {cpu.get('model')}" if regs else f"{cpu.get('isa')}, " \
+        f"{cpu.get('model')}"
+
+
+def load_runs(path):
+    """The runs in a committed summary: `{"runs": [...]}`, one per driver and CPU kind."""
+    data = json.loads(pathlib.Path(path).read_text())
+    runs = data.get("runs")
+    if not isinstance(runs, list):
+        raise ValueError(f"{path}: no \"runs\" list")
+    return runs
+
+
+def save_run(path, run):
+    """Write `run` into the summary at `path`, replacing the entry of the same driver and CPU kind only: what other
+    CPU kinds committed stays."""
+    target = pathlib.Path(path)
+    runs = load_runs(target) if target.exists() else []
+    runs = [r for r in runs if not (r.get("driver") == run["driver"] and same_kind(r.get("cpu"), run["cpu"]))]
+    runs.append(run)
+    tmp = target.with_name(f".{target.name}.{os.getpid()}.tmp")
+    tmp.write_text(json.dumps({"runs": runs}, indent=2) + "\n")
+    os.replace(tmp, target)
 
 
 def run_bench(fcomb, kernels, cache_dir):
@@ -108,14 +183,14 @@ def disassemble(obj):
 
 def summarise(lines):
     ops = collections.Counter(line.split("\t")[1].split()[0] for line in lines if len(line.split("\t")) > 1)
-    spills = sum(1 for line in lines if re.search(r"\tvmov(aps|dqa|ups)\s+(ymm\d+,YMMWORD PTR \[rsp|YMMWORD PTR "
-                                                     r"\[rsp[^\]]*\],ymm)", line))
+    spills = sum(1 for line in lines if re.search(r"\tvmov(aps|ups|dqa|dq[au](32|64))\s+(ymm\d+,YMMWORD PTR \[rsp|"
+                                                     r"YMMWORD PTR \[rsp[^\]]*\],ymm)", line))
     return {
         "total": sum(ops.values()),
         "packed": sum(v for k, v in ops.items() if k.startswith("v") and k.endswith("ps")),
         "scalar": sum(v for k, v in ops.items() if SCALAR_ARITH.match(k)),
         "divisions": ops["vdivps"] + ops["vdivss"],
-        "blends": ops["vblendvps"],
+        "blends": ops["vblendvps"] + ops["vblendmps"],
         "spills": spills,
     }
 
@@ -125,8 +200,9 @@ def run_render(fcomb, scene, model, cache_dir):
     env.pop("MESA_SHADER_CACHE_DISABLE", None)
     env.pop("MESA_DISK_CACHE_SINGLE_FILE", None)
     out = pathlib.Path(cache_dir) / "render.png"
-    args = [fcomb, "render", scene, "--model", model, "--samples", "1", "--width", "64", "--height", "64",
-            "--verbose", "--out", str(out)]
+    # --shading paper: the shading the committed summaries were made with (the Teapot's Fig. 8 set-up).
+    args = [fcomb, "render", scene, "--model", model, "--shading", "paper", "--samples", "1", "--width", "64",
+            "--height", "64", "--verbose", "--out", str(out)]
     pathlib.Path(cache_dir).mkdir(parents=True, exist_ok=True)
     r = subprocess.run(args, env=env, capture_output=True, text=True)
     if r.returncode != 0:
@@ -168,16 +244,31 @@ def kernel_objects(fcomb, kernel, baseline, work):
 COUNTS = ("total", "packed", "scalar", "divisions", "blends", "spills")
 
 
-def markdown(results, driver, what="kernel", scene=None):
+def markdown(results, driver, what="kernel", scene=None, cpu=None):
     lines = [f"| {what} | " + " | ".join(COUNTS) + " |", "|---|" + "---|" * len(COUNTS)]
     for k, s in results.items():
         lines.append(f"| `{k}` | " + " | ".join(str(s[c]) for c in COUNTS) + " |")
+    on = f"{driver}, on {kind_label(cpu)}"
     if what == "kernel":
-        lines += ["", f"Instructions in the JIT object of each throughput kernel (64 evaluations), {driver}."]
+        lines += ["", f"Instructions in the JIT object of each throughput kernel (64 evaluations), {on}."]
     else:
         lines += ["", f"Instructions in the JIT object of the renderer's fragment shader for each model (`fcomb render "
-                      f"{scene} --samples 1`), {driver}."]
+                      f"{scene} --shading paper --samples 1`), {on}."]
     return "\n".join(lines)
+
+
+def runs_markdown(runs, block_name):
+    """One table per CPU kind in the committed file, each under a line naming the kind."""
+    parts = []
+    for r in runs:
+        cpu = r.get("cpu")
+        head = f"**{cpu.get('isa')}**" if cpu else "**CPU kind not recorded**"
+        if block_name == "jit":
+            table = markdown(r["kernels"], r["driver"], cpu=cpu)
+        else:
+            table = markdown(r["fragment_shaders"], r["driver"], what="model", scene=r["scene"], cpu=cpu)
+        parts.append(f"{head}\n\n{table}")
+    return "\n\n".join(parts)
 
 
 def table_mode(argv):
@@ -192,13 +283,9 @@ def table_mode(argv):
         raise Refused("usage: lavapipe_jit.py table JSON DOC [--block jit|jit-fragment] [--check]")
     BEGIN, END = f"<!-- BEGIN generated:{block_name} -->", f"<!-- END generated:{block_name} -->"
     try:
-        data = json.loads(pathlib.Path(argv[0]).read_text())
+        block = runs_markdown(load_runs(argv[0]), block_name)
         doc = pathlib.Path(argv[1]).read_text()
-        if block_name == "jit":
-            block = markdown(data["kernels"], data["driver"])
-        else:
-            block = markdown(data["fragment_shaders"], data["driver"], what="model", scene=data["scene"])
-    except (OSError, ValueError, KeyError, TypeError) as e:
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
         raise Refused(f"{e.__class__.__name__}: {e}")
     if BEGIN not in doc or END not in doc:
         raise Refused(f"{argv[1]} has no generated:{block_name} block")
@@ -215,31 +302,42 @@ def table_mode(argv):
     return 0
 
 
-def moved(results, against, driver, key="kernels"):
-    """Kernels (or fragment shaders) whose counts moved more than 10 % from a committed summary of the same
-    driver."""
-    data = json.loads(pathlib.Path(against).read_text())
-    if data.get("driver") != driver:
-        print(f"lavapipe_jit: {against} was made by {data.get('driver')}, not {driver}: counts not compared")
+def moved(results, against, driver, cpu, key="kernels"):
+    """Kernels (or fragment shaders) whose counts moved more than 10 % from the committed summary of the same
+    driver and CPU kind; none (said) where the file has no summary of this kind."""
+    runs = load_runs(against)
+    ref_run = next((r for r in runs if r.get("driver") == driver and same_kind(r.get("cpu"), cpu)), None)
+    if ref_run is None:
+        kinds = "; ".join(f"{r.get('driver')} on {kind_label(r.get('cpu'))}" for r in runs) or "none"
+        print(f"lavapipe_jit: {against} has no summary made by {driver} on {kind_label(cpu)} (it has: {kinds}): "
+              "counts not compared")
         return []
     bad = []
     for k, s in results.items():
-        ref = data[key].get(k)
+        ref = ref_run[key].get(k)
         if ref is None:
-            raise Refused(f"{against} has no kernel {k}")
+            raise Refused(f"{against} has no kernel {k} for {kind_label(cpu)}")
         for c in ("total", "divisions", "blends", "spills"):
             if abs(s[c] - ref[c]) > 0.1 * max(ref[c], 10):
-                bad.append(f"{k} {c} {s[c]} (committed {ref[c]})")
+                bad.append(f"{k} {c} {s[c]} (committed {ref[c]}, {kind_label(cpu)})")
     return bad
 
 
+def this_cpu(all_lines):
+    cpu = cpu_kind()
+    cpu["registers_seen"] = registers_seen(all_lines)
+    return cpu
+
+
 def fragment_mode(a):
+    all_lines = []
     with tempfile.TemporaryDirectory(prefix="fcomb-jit-fragment-") as tmp:
         work = pathlib.Path(tmp)
         objects = fragment_objects(a.fcomb, a.scene, a.model, work)
         results = {}
         for m in a.model:
             lines = [line for obj in objects[m].values() for line in disassemble(obj)]
+            all_lines += lines
             results[m] = summarise(lines)
             if a.asm_dir:
                 pathlib.Path(a.asm_dir).mkdir(parents=True, exist_ok=True)
@@ -248,18 +346,19 @@ def fragment_mode(a):
     found = re.search(r"'([^']*llvmpipe[^']*)'.*driver \S+ \((.*)\)\s*$", r.stdout, re.M)
     driver = f"{found.group(1)}, {found.group(2)}" if found else "llvmpipe"
     scene = pathlib.Path(a.scene).name
-    print(markdown(results, driver, what="model", scene=scene))
+    cpu = this_cpu(all_lines)
+    print(markdown(results, driver, what="model", scene=scene, cpu=cpu))
     if a.json:
-        data = {"driver": driver, "scene": scene, "fragment_shaders": results}
-        pathlib.Path(a.json).write_text(json.dumps(data, indent=2) + "\n")
-    return check_outcome([], results, a.against, driver, "fragment_shaders") if a.against else 0
+        save_run(a.json, {"driver": driver, "cpu": cpu, "scene": scene, "fragment_shaders": results})
+    return check_outcome([], results, a.against, driver, cpu, "fragment_shaders") if a.against else 0
 
 
-def check_outcome(bad, results, against, driver, key):
+def check_outcome(bad, results, against, driver, cpu, key):
     """Exit code of a check: 1 with the failures `bad` plus the counts that moved from `against`, printed."""
     try:
-        bad = bad + [f"moved more than 10 %: {m}" for m in (moved(results, against, driver, key) if against else [])]
-    except (OSError, ValueError, KeyError, Refused) as e:
+        bad = bad + [f"moved more than 10 %: {m}" for m in (moved(results, against, driver, cpu, key)
+                                                             if against else [])]
+    except (OSError, ValueError, KeyError, TypeError, AttributeError, Refused) as e:
         print(f"lavapipe_jit: error: {against}: {e}", file=sys.stderr)
         return 2
     for b in bad:
@@ -268,6 +367,9 @@ def check_outcome(bad, results, against, driver, key):
 
 
 def main():
+    if len(sys.argv) == 2 and sys.argv[1] == "cpu":
+        print(json.dumps(cpu_kind()))
+        return 0
     if len(sys.argv) > 1 and sys.argv[1] == "table":
         try:
             return table_mode(sys.argv[2:])
@@ -309,9 +411,11 @@ def main():
             if not baseline:
                 raise Skipped("Mesa's disk cache holds no ELF objects (disabled, or another cache format)")
             results = {}  # in --kernel order
+            all_lines = []
             for k in a.kernel:
                 objs = kernel_objects(a.fcomb, k, baseline, work)
                 lines = [line for obj in objs.values() for line in disassemble(obj)]
+                all_lines += lines
                 results[k] = summarise(lines)
                 if a.asm_dir:
                     pathlib.Path(a.asm_dir).mkdir(parents=True, exist_ok=True)
@@ -322,13 +426,14 @@ def main():
     except Skipped as e:
         print(f"lavapipe_jit: skipped: {e}")
         return SKIP
-    print(markdown(results, driver))
+    cpu = this_cpu(all_lines)
+    print(markdown(results, driver, cpu=cpu))
     if a.json:
-        pathlib.Path(a.json).write_text(json.dumps({"driver": driver, "kernels": results}, indent=2) + "\n")
+        save_run(a.json, {"driver": driver, "cpu": cpu, "kernels": results})
     if a.mode == "check":
         bad = [f"kernel {k} has {s['scalar']} scalar float ops (> {a.max_scalar}): its arithmetic runs lane by lane"
                for k, s in results.items() if s["scalar"] > a.max_scalar]
-        return check_outcome(bad, results, a.against, driver, "kernels")
+        return check_outcome(bad, results, a.against, driver, cpu, "kernels")
     return 0
 
 

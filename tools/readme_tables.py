@@ -185,22 +185,47 @@ def coherent_ratios(bench):
     return {k["name"]: k["ratio_to_pow"]["median"] for k in run["kernels"]}
 
 
+def cpu_kind(bench):
+    """(ISA, vector registers) of the CPU a bench file ran on (`host_cpu`); files from before CPU kinds were recorded
+    are AVX2's (issue 24 established it by comparing them with an AVX-512 run)."""
+    cpu = bench.get("host_cpu")
+    return (cpu["isa"], cpu["vector_registers"]) if cpu else ("AVX2", 16)
+
+
+def cpu_label(bench):
+    cpu = bench.get("host_cpu")
+    if not cpu:
+        return "AVX2 (16 vector registers; the run predates the recording of CPU kinds, issue 24 established it)"
+    return f"{cpu['isa']} ({cpu['vector_registers']} vector registers), {cpu['model']}"
+
+
 def speed(data):
     report = load_json(os.path.join(os.path.dirname(data), "report.json"))
     label = labels(data)
+    bench = load_json(os.path.join(data, "bench.json"))
+    kind = cpu_kind(bench)
+    # Every committed run of the same CPU kind with a coherent compute run: the report's, its reruns, and the
+    # formulations run (which shares most rows).
     rerun_dir = os.path.join(data, "reruns")
-    reruns = sorted(f for f in os.listdir(rerun_dir) if f.endswith(".json")) if os.path.isdir(rerun_dir) else []
-    runs = [coherent_ratios(load_json(os.path.join(data, "bench.json")))]
-    runs += [coherent_ratios(load_json(os.path.join(rerun_dir, f))) for f in reruns]
+    others = [os.path.join(rerun_dir, f) for f in sorted(os.listdir(rerun_dir)) if f.endswith(".json")] \
+        if os.path.isdir(rerun_dir) else []
+    formulations = os.path.join(data, "bench_formulations.json")
+    if os.path.exists(formulations):
+        others.append(formulations)
+    runs = [coherent_ratios(bench)]
+    for path in others:
+        b = load_json(path)
+        if cpu_kind(b) == kind:
+            runs.append(coherent_ratios(b))
 
     def ratio(x):
         return "" if x is None else f"{x:.2f}"
 
     def spread(name):
         values = [r[name] for r in runs if name in r]
-        return f"{min(values):.2f}–{max(values):.2f}" if len(values) == len(runs) else ""
+        return f"{min(values):.2f}–{max(values):.2f} ({len(values)})" if len(values) > 1 else ""
 
-    out = [f"| model | compute time / pow | range over {len(runs)} runs | same, shuffled inputs | "
+    out = [f"| model | compute time / pow | range over the committed {kind[0]} runs (runs) | same, shuffled inputs | "
            "full-screen pass / pow | Teapot render / pow | Teapot, net of its no-specular floor | "
            "max abs error, n in [32, 100) |",
            "|---|---|---|---|---|---|---|---|"]
@@ -211,6 +236,7 @@ def speed(data):
                    f"{ratio(m.get('ratio_to_pow_divergent'))} | {ratio(m.get('fragment_fullscreen_ratio_to_pow'))} | "
                    f"{ratio(m.get('fragment_teapot_ratio_to_pow'))} | {ratio(m.get('fragment_teapot_net'))} | "
                    f"{error} |")
+    out += ["", f"CPU: {cpu_label(bench)}; {bench.get('device')} ({bench.get('driver')})."]
     return out
 
 

@@ -7,6 +7,7 @@ add_library(fcomb_bench STATIC
   host_cost.cpp
   bench_report.cpp
   plan.cpp
+  host_cpu.cpp
 )
 target_include_directories(fcomb_bench PUBLIC ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(fcomb_bench PUBLIC fcomb_models fcomb::vk fcomb_bench_spirv nlohmann_json::nlohmann_json)

@@ -100,7 +100,10 @@ std::string fragment_breakdown_table(const std::vector<FragmentPart>& rows) {
 }
 
 nlohmann::json to_json(const BenchReport& r) {
-  nlohmann::json j = {{"device", r.device}, {"driver", r.driver}};
+  nlohmann::json j = {
+      {"device", r.device},
+      {"driver", r.driver},
+      {"host_cpu", {{"model", r.cpu.model}, {"isa", r.cpu.isa}, {"vector_registers", r.cpu.vector_registers}}}};
   for (const auto& t : r.per_pixel) {
     nlohmann::json jt = {{"lights", t.options.lights},           {"shininess", t.options.shininess},
                          {"invocations", t.options.invocations}, {"pixels_per_invocation", t.options.iterations},

@@ -8,6 +8,7 @@
 
 #include "bench/fragment.hpp"
 #include "bench/host_cost.hpp"
+#include "bench/host_cpu.hpp"
 #include "bench/opcount.hpp"
 #include "bench/throughput.hpp"
 
@@ -28,6 +29,7 @@ struct HostCostRow {
 
 struct BenchReport {
   std::string device, driver;
+  HostCpu cpu;                               // the CPU kind a CPU driver's timings belong to
   std::vector<ThroughputResult> throughput;  // one per input distribution
   std::vector<ThroughputResult> per_pixel;   // throughput_pp.comp, coherent inputs: 1 light, then 4 lights
   std::vector<ScalingPoint> scaling;

@@ -55,6 +55,7 @@ BenchReport run_plan(const vk::Device& device, const BenchPlan& plan, const Benc
 
   report.device = device.info().name;
   report.driver = device.info().driver_info;
+  report.cpu = host_cpu();
   done(BenchSection::device);
   for (auto d : o.distributions) {
     ThroughputOptions t;

@@ -61,7 +61,9 @@ int run(const BenchCliOptions& o) {
   progress.section = [&](bench::BenchSection section, const bench::BenchReport& report) {
     switch (section) {
       case bench::BenchSection::device:
-        std::printf("device: %s (%s)\n\n", report.device.c_str(), report.driver.c_str());
+        std::printf("device: %s (%s)\nhost CPU: %s (%d vector registers), %s\n\n", report.device.c_str(),
+                    report.driver.c_str(), report.cpu.isa.c_str(), report.cpu.vector_registers,
+                    report.cpu.model.c_str());
         break;
       case bench::BenchSection::throughput:
         std::printf("%s\n", bench::throughput_table(report.throughput.back()).c_str());

@@ -2,11 +2,18 @@
 // is asserted (benchmarks are not tests).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 #include "lavapipe_fixture.hpp"
 
 #include <cmath>
 #include <memory>
 
+#include "bench/host_cpu.hpp"
 #include "bench/bench_report.hpp"
 #include "bench/bench_spirv.hpp"
 #include "bench/host_cost.hpp"
@@ -120,6 +127,29 @@ TEST(BenchStats, QuantilesOfAKnownSample) {
   EXPECT_EQ(s.p75, 4.0);
   EXPECT_EQ(s.min, 1.0);
   EXPECT_EQ(s.max, 5.0);
+}
+
+// The CPU kind every bench file records (bench/host_cpu.hpp), from /proc/cpuinfo's first processor.
+TEST(BenchHostCpu, KindComesFromTheFlags) {
+  const auto dir = std::filesystem::temp_directory_path() / ("fcomb-cpuinfo-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto write = [&](const char* name, const char* text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const HostCpu avx512 = host_cpu(write("a",
+                                        "processor\t: 0\nmodel name\t: AMD EPYC\nflags\t\t: fpu avx2 avx512f "
+                                        "avx512vl\nprocessor\t: 1\nflags\t: fpu\n"));
+  EXPECT_EQ(avx512.isa, "AVX-512");
+  EXPECT_EQ(avx512.vector_registers, 32);
+  EXPECT_EQ(avx512.model, "AMD EPYC");
+  const HostCpu f_only = host_cpu(write("b", "model name : X\nflags : avx avx2 avx512f\n"));  // F without VL
+  EXPECT_EQ(f_only.isa, "AVX2");
+  EXPECT_EQ(f_only.vector_registers, 16);
+  const HostCpu none = host_cpu((dir / "missing").string());
+  EXPECT_EQ(none.model, "unknown");
+  EXPECT_EQ(none.vector_registers, 0);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
