@@ -66,12 +66,16 @@ add_test(NAME engine_integration_doc COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/pyt
 # (shaders/bench/keep_vector.glsl). Read from the JIT code in Mesa's disk cache (tools/lavapipe_jit.py); skipped
 # where the device is not llvmpipe or the cache format is another Mesa's. It fails on the kernels without the
 # barrier (319 scalar float ops in schlick_u_form; docs/lavapipe-costs.md), and where a kernel's instruction counts
-# moved more than 10 % from the committed summary made by the same driver.
+# moved more than 10 % from the committed summary made by the same driver on the same CPU kind (skipped, and said,
+# where none of this machine's kind is committed).
 add_test(NAME bench_kernels_vector COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/lavapipe_jit.py check
          $<TARGET_FILE:fcomb-core> --kernel schlick_u_form --kernel f_comb --kernel f_comb_minimax_pp --kernel fast_pow --max-scalar 0
          --against ${PROJECT_SOURCE_DIR}/report/data/lavapipe_jit.json)
 set_tests_properties(bench_kernels_vector PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan
                      SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# JIT counts are compared only with committed data of the same driver and CPU kind (tools/lavapipe_jit.py).
+add_test(NAME lavapipe_jit_cpu_kinds COMMAND ${FCOMB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/lavapipe_jit_kinds_test.py)
 
 # docs/lavapipe-costs.md's JIT table is what the committed summary (tools/lavapipe_jit.py --json) gives.
 add_test(NAME lavapipe_jit_doc COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/lavapipe_jit.py table
@@ -92,6 +96,14 @@ add_test(NAME lavapipe_jit_fragment_doc COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE
 # host/'s folders include only the folders below them, as docs/architecture.md's layers table says.
 add_test(NAME architecture_layers COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layers.py
          ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/docs/architecture.md)
+
+# The shared Khronos sample assets render as themselves with the default glTF shading (tools/khronos_gallery.py
+# --check: no washout beyond the assets' own colours, TextureCoordinateTest's checkers dark, metals darker than
+# dielectrics away from highlights); skipped where ../shared is absent. Fails with --render-args "--shading paper".
+add_test(NAME khronos_gallery COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/tools/khronos_gallery.py
+         $<TARGET_FILE:fcomb> ${CMAKE_CURRENT_BINARY_DIR}/khronos_gallery --size 256 --check)
+set_tests_properties(khronos_gallery PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan SKIP_RETURN_CODE 77
+                     TIMEOUT 600)
 
 # The command line: exit codes, one-line errors, well-formed JSON, no half-written files.
 add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:fcomb>)

@@ -9,15 +9,19 @@ cd "$(dirname "$0")/.."
 echo "main job: building" >&2
 cmake --preset default >/dev/null
 cmake --build --preset default
-echo "main job: [1/4] the paper's error analysis" >&2
+echo "main job: [1/5] the paper's error analysis" >&2
 build/fcomb analyze --out out/analyze
-echo "main job: [2/4] Figs. 1-7" >&2
+echo "main job: [2/5] Figs. 1-7" >&2
 .venv/bin/python tools/plot_figures.py out/analyze
-echo "main job: [3/4] Fig. 8 (Teapot, Robot) and beyond the paper (Teapot), tools/render_metrics.sh" >&2
+echo "main job: [3/5] Fig. 8 (Teapot, Robot) and beyond the paper (Teapot), tools/render_metrics.sh" >&2
 tools/render_metrics.sh build/fcomb out
-echo "main job: [4/4] roughness sweep: n per pixel from a texture, 5 .. 10000, exact and per-pixel F_COMB" >&2
+echo "main job: [4/5] roughness sweep: n per pixel from a texture, 5 .. 10000, exact and per-pixel F_COMB" >&2
 mkdir -p out/sweep
 .venv/bin/python tools/make_roughness_sweep.py --out out/sweep/roughness_sweep.gltf
 build/fcomb compare out/sweep/roughness_sweep.gltf --shading paper --out out/sweep \
   --models blinn_phong,f_comb_fit,f_comb_minimax_pp,f_comb_minimax
-echo "main job: done: out/analyze/ (figures in out/analyze/figures/), out/fig8/, out/beyond/, out/sweep/" >&2
+echo "main job: [5/5] the shared Khronos sample assets with the default glTF shading, beside their screenshots" >&2
+gallery_rc=0
+.venv/bin/python tools/khronos_gallery.py build/fcomb out/gallery || gallery_rc=$?
+[ "$gallery_rc" -eq 0 ] || [ "$gallery_rc" -eq 77 ] || exit "$gallery_rc"
+echo "main job: done: out/analyze/ (figures in out/analyze/figures/), out/fig8/, out/beyond/, out/sweep/, out/gallery/" >&2

@@ -61,13 +61,21 @@ void add_common_options(CLI::App& sub, CommonCliOptions& o) {
   o.light_intensity_opt =
       sub.add_option("--light-intensity", o.light_intensity,
                      "intensity of the --light-dir or default light (default pi); scales the file's lights otherwise");
-  sub.add_option("--ambient", o.ambient, "constant ambient radiance times base colour (default 0.03)");
+  o.ambient_opt = sub.add_option("--ambient", o.ambient,
+                                 "constant ambient radiance (default 0.25 with --shading gltf, 0.03 with paper)");
+  sub.add_option("--default-lights", o.default_lights,
+                 "lights for a scene without its own: rig (key, fill, back; default with --shading gltf) or key "
+                 "(one key light; default with paper)");
   sub.add_option("--exposure", o.exposure,
                  "exposure in stops: PNG and on-screen radiance times 2^EV before the tone map (default 0, "
                  "within +-20; EXR and metrics stay linear)");
   sub.add_option("--tonemap", o.tonemap,
                  "tone map for PNG and the screen: pbr-neutral (Khronos PBR Neutral, default) or none (clip at 1)");
-  sub.add_option("--camera-eye", o.camera_eye, "x,y,z: camera position, replacing the file's camera");
+  sub.add_option("--view", o.view,
+                 "auto (default: the file's camera, else facing the bounds' largest face, else three-quarter), "
+                 "front, back, left, right, top or three-quarter: a fixed view of the bounds, replacing the file's "
+                 "camera");
+  sub.add_option("--camera-eye", o.camera_eye, "x,y,z: camera position, replacing the file's camera and --view");
   sub.add_option("--camera-target", o.camera_target, "x,y,z: point looked at (default: the scene's centre)");
   o.fov_opt = sub.add_option("--fov", o.fov, "vertical field of view in degrees (default: the file's, else 45)");
   sub.add_option("--device", o.device, "device: name substring, driver (llvmpipe, radv, ...), type or #index");
@@ -101,11 +109,22 @@ FrameOptions frame_options(const CommonCliOptions& o) {
   f.width = o.width;
   f.height = o.height;
   if (!o.camera_eye.empty()) f.camera.eye = parse_vec3(o.camera_eye, "--camera-eye");
+  f.camera.view = parse_view_preset(o.view);
+  if (!f.camera.view) {
+    throw InputError(
+        fmt::format("--view must be auto, front, back, left, right, top or three-quarter, not '{}'", o.view));
+  }
   if (!o.camera_target.empty()) f.camera.target = parse_vec3(o.camera_target, "--camera-target");
   if (o.fov_opt->count() > 0) f.camera.yfov_degrees = o.fov;
   if (!o.light_dir.empty()) f.light.direction = parse_vec3(o.light_dir, "--light-dir");
   if (o.light_intensity_opt->count() > 0) f.light.intensity = o.light_intensity;
-  f.ambient = o.ambient;
+  const bool gltf = shading_mode(o) == ShadingMode::gltf;
+  const std::string lights = o.default_lights.empty() ? (gltf ? "rig" : "key") : o.default_lights;
+  if (lights != "rig" && lights != "key") {
+    throw InputError(fmt::format("--default-lights must be rig or key, not '{}'", o.default_lights));
+  }
+  f.light.defaults = lights == "rig" ? DefaultLights::rig : DefaultLights::key;
+  f.ambient = o.ambient_opt->count() > 0 || !gltf ? o.ambient : kGltfDefaultAmbient;
   return f;
 }
 

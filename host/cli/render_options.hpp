@@ -33,6 +33,8 @@ struct CommonCliOptions {
   std::string tonemap = to_string(kDefaultToneMap);
   std::string shading = "gltf";
   std::string per_pixel_fallback = "f_comb_minimax";
+  std::string default_lights;  // empty: rig with --shading gltf, key with paper
+  std::string view = "auto";
   bool normalize = false;
   bool validation = false;
   bool verbose = false;
@@ -41,12 +43,16 @@ struct CommonCliOptions {
   CLI::Option* shininess_opt = nullptr;
   CLI::Option* light_intensity_opt = nullptr;
   CLI::Option* fov_opt = nullptr;
+  CLI::Option* ambient_opt = nullptr;
 };
 
 void add_common_options(CLI::App& sub, CommonCliOptions& o);
 
-// Throws InputError for malformed vectors; fcomb::DomainError for an unknown --source.
+// Throws InputError for malformed vectors, a bad --shading or --default-lights; fcomb::DomainError for an unknown
+// --source. The glTF shading mode's defaults: the light rig and an ambient of kGltfDefaultAmbient.
 FrameOptions frame_options(const CommonCliOptions& o);
+// A constant environment that stands in for a viewer's image-based light (--shading gltf, no --ambient).
+inline constexpr double kGltfDefaultAmbient = 0.25;
 CoeffSource coeff_source(const CommonCliOptions& o);
 std::optional<uint32_t> requested_samples(const CommonCliOptions& o);
 std::optional<double> shininess_override(const CommonCliOptions& o);

@@ -49,6 +49,7 @@ nlohmann::json scene_json(const Scene& scene) {
           {"samplers", scene.samplers.size()},
           {"bounds", {{"min", vec3(scene.bounds.min)}, {"max", vec3(scene.bounds.max)}}},
           {"skipped_primitives", skipped},
+          {"ignored_extensions", scene.ignored_extensions},
           {"warnings", scene.warnings}};
 }
 
@@ -128,6 +129,7 @@ nlohmann::json plan_json(const Scene& scene, const ShadingPlan& plan) {
                                                                     : "OPAQUE";
     materials[i]["double_sided"] = m.double_sided;
     materials[i]["metallic"] = m.metallic;
+    materials[i]["unlit"] = m.unlit;
     if (!plan.model_replaced[i].empty()) materials[i]["model_replaced"] = plan.model_replaced[i];
   }
   return {{"mode", to_string(plan.shading)}, {"pipelines", pipelines}, {"variants", variants},

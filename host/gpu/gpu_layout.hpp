@@ -61,7 +61,7 @@ struct alignas(16) Material {
   float brdf[4];         // cook_torrance: alpha^2, F0, 0, 0; low_abc: A, B, C, F0; 0 for the lobe models
   float emissive[4];     // rgb emissiveFactor; a = alphaCutoff
   float factors[4];      // baseColorFactor alpha, roughnessFactor, normalTexture.scale, occlusionTexture.strength
-  uint32_t flags[4];     // x = 1: --normalize (the per-pixel specular scale is (n + 2) / 2)
+  uint32_t flags[4];     // x = 1: --normalize (the per-pixel specular scale is (n + 2) / 2); z = 1: unlit (gltf)
   float pbr[4];          // the glTF shading mode's: x = metallicFactor
   UvTransform uv[kTextureSlots];
 };

@@ -170,6 +170,21 @@ void MaterialTextureReader::read(const tinygltf::Material& m, const std::string&
       out.emissive[k] = static_cast<float>(std::clamp(e, 0.0, 1.0));
     }
   }
+  if (auto it = m.extensions.find("KHR_materials_emissive_strength"); it != m.extensions.end()) {
+    // KHR_materials_emissive_strength: emissiveStrength (>= 0, default 1) multiplies emissiveFactor.
+    const tinygltf::Value& e = it->second;
+    if (!e.IsObject()) throw InputError(what + ": KHR_materials_emissive_strength must be an object");
+    if (e.Has("emissiveStrength")) {
+      const tinygltf::Value& v = e.Get("emissiveStrength");
+      const double strength = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
+      if (!(std::isfinite(strength) && strength >= 0.0 && strength <= 1e6)) {
+        throw InputError(what + ": KHR_materials_emissive_strength.emissiveStrength must be a number in [0, 1e6]");
+      }
+      out.emissive *= static_cast<float>(strength);
+    }
+  }
+  // KHR_materials_unlit: the material is its base colour, no lighting (an empty object).
+  if (m.extensions.count("KHR_materials_unlit") > 0) out.unlit = true;
   if (m.alphaMode == "MASK") {
     out.alpha_mode = AlphaMode::mask;
   } else if (m.alphaMode == "BLEND") {

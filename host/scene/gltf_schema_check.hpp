@@ -8,8 +8,10 @@
 
 namespace fcomb::render {
 
-// The one extension fcomb implements; extensionsRequired naming any other makes the file unloadable.
-inline constexpr const char* kImplementedExtensions[] = {"KHR_lights_punctual", "KHR_texture_transform"};
+// The extensions fcomb implements; extensionsRequired naming any other makes the file unloadable, and any other in
+// extensionsUsed is ignored with one warning naming it (Scene::ignored_extensions).
+inline constexpr const char* kImplementedExtensions[] = {"KHR_lights_punctual", "KHR_texture_transform",
+                                                         "KHR_materials_unlit", "KHR_materials_emissive_strength"};
 
 // Throws InputError (one line, "<json path> <problem> (<schema file>)") at the first rule `doc` breaks. `doc` is
 // the whole document, already bounded in size and depth (gltf_json_bounds.hpp).

@@ -63,7 +63,7 @@ struct Material {
   float alpha = 1.0f;          // baseColorFactor's alpha (used by MASK; BLEND renders opaque, docs/rendering.md)
   double roughness = 1.0;      // glTF roughnessFactor, default 1
   double metallic = 1.0;       // glTF metallicFactor, default 1 (the glTF shading mode reads it)
-  glm::vec3 emissive{0.0f};    // emissiveFactor
+  glm::vec3 emissive{0.0f};    // emissiveFactor x KHR_materials_emissive_strength's emissiveStrength
   AlphaMode alpha_mode = AlphaMode::opaque;
   float alpha_cutoff = 0.5f;
   bool double_sided = false;                             // false: back faces are culled
@@ -75,6 +75,7 @@ struct Material {
   bool has_textures() const {
     return base_color_texture || metallic_roughness_texture || normal_texture || emissive_texture || occlusion_texture;
   }
+  bool unlit = false;                // KHR_materials_unlit: the base colour is the radiance (--shading gltf)
   std::optional<double> shininess;   // extras.fcomb.shininess when present
   std::optional<std::string> model;  // extras.fcomb.model when present (a model name, checked later)
 };
@@ -155,10 +156,11 @@ struct Scene {
   std::vector<TextureImage> images;  // decoded, only those a texture references
   std::vector<Sampler> samplers;     // distinct, only those a texture references
   std::vector<DrawInstance> instances;
-  std::vector<Light> lights;          // empty: the renderer adds its default key light
-  std::optional<Camera> camera;       // the first perspective camera node in traversal order
-  Bounds bounds;                      // world space, over every instance
-  std::vector<std::string> warnings;  // recoverable oddities (regenerated normals, skipped degenerate nodes)
+  std::vector<Light> lights;                    // empty: the renderer adds its default key light
+  std::optional<Camera> camera;                 // the first perspective camera node in traversal order
+  Bounds bounds;                                // world space, over every instance
+  std::vector<std::string> warnings;            // recoverable oddities (regenerated normals, skipped degenerate nodes)
+  std::vector<std::string> ignored_extensions;  // extensionsUsed that fcomb does not implement (each warned once)
   std::vector<SkippedPrimitive> skipped_primitives;  // each once, however many nodes use its mesh
   std::vector<std::filesystem::path> input_files;  // the files it was read from (canonical): no output may replace one
 };

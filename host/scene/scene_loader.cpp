@@ -529,6 +529,15 @@ Scene load_scene(const std::filesystem::path& path) {
   Scene scene;
   scene.name = path.stem().string();
   scene.input_files = std::move(files_read);
+  for (const std::string& name : model.extensionsUsed) {
+    if (std::find(std::begin(kImplementedExtensions), std::end(kImplementedExtensions), name) ==
+            std::end(kImplementedExtensions) &&
+        std::find(scene.ignored_extensions.begin(), scene.ignored_extensions.end(), name) ==
+            scene.ignored_extensions.end()) {
+      scene.ignored_extensions.push_back(name);
+      scene.warnings.push_back(fmt::format("extension {} is not implemented: ignored", name));
+    }
+  }
   try {
     Builder builder(model, scene);
     std::set<int> ancestors;

@@ -33,7 +33,59 @@ void fit_planes(const Scene& scene, const glm::dvec3& eye, const glm::dvec3& for
   znear = std::max(d - 1.05 * r, zfar * 1e-4);
 }
 
+// The distance along `dir` (unit, from the box centre towards the eye) at which every corner of the bounds lies
+// inside the field of view with a 5 % margin.
+double framing_distance(const Bounds& b, const glm::dvec3& dir, const glm::dvec3& up, double yfov, double aspect) {
+  const glm::dvec3 right = glm::normalize(glm::cross(-dir, up));
+  const glm::dvec3 u = glm::cross(right, -dir);
+  const double ty = std::tan(yfov / 2.0) / 1.05;
+  const double tx = ty * aspect;
+  const glm::dvec3 c = b.center();
+  double d = 1e-6;
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 p((k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y, (k & 4) ? b.max.z : b.min.z);
+    const glm::dvec3 q = p - c;
+    const double z = glm::dot(q, dir);  // towards the eye
+    d = std::max({d, z + std::abs(glm::dot(q, right)) / tx, z + std::abs(glm::dot(q, u)) / ty});
+  }
+  return d;
+}
+
+ViewPreset resolve_automatic(const Bounds& b) {
+  const glm::dvec3 e = b.max - b.min;
+  double ext[3] = {e.x, e.y, e.z};
+  int thin = 0;
+  for (int a = 1; a < 3; ++a) {
+    if (ext[a] < ext[thin]) thin = a;
+  }
+  double sorted[3] = {ext[0], ext[1], ext[2]};
+  std::sort(sorted, sorted + 3);
+  if (!(ext[thin] < 0.5 * sorted[1])) return ViewPreset::three_quarter;
+  return thin == 0 ? ViewPreset::right : thin == 1 ? ViewPreset::top : ViewPreset::front;
+}
+
 }  // namespace
+
+std::optional<ViewPreset> parse_view_preset(const std::string& name) {
+  for (ViewPreset v : {ViewPreset::automatic, ViewPreset::front, ViewPreset::back, ViewPreset::left, ViewPreset::right,
+                       ViewPreset::top, ViewPreset::three_quarter}) {
+    if (name == to_string(v)) return v;
+  }
+  return std::nullopt;
+}
+
+const char* to_string(ViewPreset v) {
+  switch (v) {
+    case ViewPreset::automatic: return "auto";
+    case ViewPreset::front: return "front";
+    case ViewPreset::back: return "back";
+    case ViewPreset::left: return "left";
+    case ViewPreset::right: return "right";
+    case ViewPreset::top: return "top";
+    case ViewPreset::three_quarter: return "three-quarter";
+  }
+  return "?";  // unreachable: every enumerator is listed, -Werror=switch holds new ones
+}
 
 glm::dmat4 look_at(const glm::dvec3& eye, const glm::dvec3& forward, const glm::dvec3& up) {
   const glm::dvec3 f = glm::normalize(forward);
@@ -86,6 +138,27 @@ View make_view(const Scene& scene, const CameraOverrides& o, uint32_t width, uin
     v.forward = glm::normalize(target - *o.eye);
     v.up = orthogonal_up(v.forward, glm::dvec3(0.0, 1.0, 0.0));
     v.yfov = glm::radians(o.yfov_degrees.value_or(kDefaultYfovDegrees));
+  } else if (o.view && !(*o.view == ViewPreset::automatic && scene.camera)) {
+    const ViewPreset preset = *o.view == ViewPreset::automatic ? resolve_automatic(scene.bounds) : *o.view;
+    glm::dvec3 dir(0.0, 0.0, 1.0);
+    glm::dvec3 up(0.0, 1.0, 0.0);
+    switch (preset) {
+      case ViewPreset::automatic:
+      case ViewPreset::front: break;
+      case ViewPreset::back: dir = {0.0, 0.0, -1.0}; break;
+      case ViewPreset::left: dir = {-1.0, 0.0, 0.0}; break;
+      case ViewPreset::right: dir = {1.0, 0.0, 0.0}; break;
+      case ViewPreset::top:
+        dir = {0.0, 1.0, 0.0};
+        up = {0.0, 0.0, -1.0};
+        break;
+      case ViewPreset::three_quarter: dir = glm::normalize(glm::dvec3(1.0, 0.6, 2.0)); break;
+    }
+    v.origin = fmt::format("view {}{}", to_string(preset), *o.view == ViewPreset::automatic ? " (auto)" : "");
+    v.yfov = glm::radians(o.yfov_degrees.value_or(kDefaultYfovDegrees));
+    v.eye = scene.bounds.center() + framing_distance(scene.bounds, dir, up, v.yfov, aspect) * dir;
+    v.forward = -dir;
+    v.up = orthogonal_up(v.forward, up);
   } else if (scene.camera) {
     const Camera& c = *scene.camera;
     v.origin = fmt::format("file camera '{}'", c.name);

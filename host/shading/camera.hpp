@@ -10,7 +10,18 @@
 
 namespace fcomb::render {
 
+// --view: a fixed direction to look from, the box framed tightly (every corner inside the image with a 5 % margin).
+//   automatic: the file's camera if it has one, else facing the bounds' largest face (along the thinnest axis, from
+//              its + side: front for z, right for x, top for y) when that axis is under half the middle one, else
+//              three_quarter; front +Z, back -Z, right +X, left -X, top +Y (image up -Z), three_quarter (1, 0.6, 2).
+enum class ViewPreset { automatic, front, back, left, right, top, three_quarter };
+std::optional<ViewPreset> parse_view_preset(const std::string& name);
+const char* to_string(ViewPreset v);
+
 struct CameraOverrides {
+  // nullopt: the file's camera, else the bounding-sphere three-quarter framing below (the renderer's library
+  // default, which the tests' scenes are framed with); a preset other than automatic overrides the file's camera.
+  std::optional<ViewPreset> view;
   std::optional<glm::dvec3> eye;       // --camera-eye
   std::optional<glm::dvec3> target;    // --camera-target (default with --camera-eye: the bounds centre)
   std::optional<double> yfov_degrees;  // --fov, vertical

@@ -57,12 +57,24 @@ FrameLights make_lights(const Scene& scene, const View& view, const LightOverrid
       towards = glm::normalize(-0.4 * right + 0.6 * view.up - 0.7 * view.forward);
       out.origin = "default key light";
     }
-    Light key;
-    key.name = out.origin;
-    key.type = LightType::directional;
-    key.direction = -towards;
-    key.intensity = o.intensity.value_or(kDefaultLightIntensity);
-    out.lights.push_back(key);
+    const double intensity = o.intensity.value_or(kDefaultLightIntensity);
+    auto add = [&](const std::string& name, const glm::dvec3& to_light, double share) {
+      Light l;
+      l.name = name;
+      l.type = LightType::directional;
+      l.direction = -glm::normalize(to_light);
+      l.intensity = intensity * share;
+      out.lights.push_back(l);
+    };
+    if (!o.direction && o.defaults == DefaultLights::rig) {
+      out.origin = "default light rig";
+      const glm::dvec3 right = glm::normalize(glm::cross(view.forward, view.up));
+      add("rig key", towards, 0.8);
+      add("rig fill", 0.7 * right - 0.2 * view.up - 0.7 * view.forward, 0.35);
+      add("rig back", 0.2 * right + 0.7 * view.up + 0.7 * view.forward, 0.6);
+    } else {
+      add(out.origin, towards, 1.0);
+    }
   } else {
     out.origin = "file";
     out.lights = scene.lights;

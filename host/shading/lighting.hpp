@@ -14,9 +14,16 @@
 
 namespace fcomb::render {
 
+// What lights a scene without lights of its own (and without --light-dir) gets.
+//   key: one directional key light from the viewer's upper left (the paper's Fig. 8 set-up);
+//   rig: as glTF viewers light every side of an asset: the key (0.8 of the intensity), a fill from the lower right
+//        front (0.35) and a back light from above behind (0.6), all directional and fixed to the view.
+enum class DefaultLights { key, rig };
+
 struct LightOverrides {
   std::optional<glm::dvec3> direction;  // --light-dir: world direction TOWARDS the light (where it shines from)
   std::optional<double> intensity;      // --light-intensity
+  DefaultLights defaults = DefaultLights::key;
 };
 
 // pi: a white Lambert surface facing the light has radiance 1 (shade.frag divides both terms by pi).
@@ -26,7 +33,7 @@ inline constexpr double kDefaultLightIntensity = 3.14159265358979323846;
 inline constexpr double kMaxRadiance = 1e9;
 
 struct FrameLights {
-  std::string origin;         // "file", "command line", "default key light"
+  std::string origin;         // "file", "command line", "default key light", "default light rig"
   std::vector<Light> lights;  // world space, what was used (for --json)
   std::vector<gpu_layout::Light> gpu;
 };

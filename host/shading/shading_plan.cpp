@@ -91,6 +91,11 @@ ShadingPlan plan_shading(const Scene& scene, const ShadingOptions& o) {
     g.factors[3] = m.occlusion_texture ? m.occlusion_texture->scale : 1.0f;
     g.flags[0] = o.normalize ? 1u : 0u;
     g.pbr[0] = static_cast<float>(m.metallic);
+    g.flags[2] = m.unlit && gltf ? 1u : 0u;
+    if (m.unlit && !gltf) {
+      plan.warnings.push_back(
+          fmt::format("material '{}': KHR_materials_unlit is honoured with --shading gltf only: lit here", m.name));
+    }
     const std::optional<TextureRef>* refs[gpu_layout::kTextureSlots] = {
         &m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture, &m.emissive_texture,
         &m.occlusion_texture};

@@ -44,7 +44,7 @@ struct RenderMaterial {
                     // Löw ABC (A, B, C, F0); zero for the lobe models
   vec4 emissive;    // rgb emissiveFactor; a = alphaCutoff
   vec4 factors;     // baseColorFactor alpha, roughnessFactor, normal scale, occlusion strength
-  uvec4 flags;      // x = 1: --normalize
+  uvec4 flags;      // x = 1: --normalize; z = 1: KHR_materials_unlit (glTF shading)
   vec4 pbr;         // glTF shading: x = metallicFactor
   RenderUvTransform uv[RENDER_TEXTURE_SLOTS];  // base colour, metallic-roughness, normal, emissive, occlusion
 };

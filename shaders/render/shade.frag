@@ -49,5 +49,7 @@ void main() {
   vec3 ambient = FCOMB_SHADING == RENDER_SHADING_GLTF ? ambient_gltf(N, V, base, m.pbr.x) : frame.ambient.rgb * base;
   vec3 color = ambient + m.emissive.rgb;
   color += shade_material(N, V, v_world, base, m.pbr.x, m.lobe, m.brdf, m.base_color.a);
+  // KHR_materials_unlit: the base colour is the radiance.
+  if (FCOMB_SHADING == RENDER_SHADING_GLTF && m.flags.z != 0u) color = base;
   out_color = vec4(color, 1.0);
 }

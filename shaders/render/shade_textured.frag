@@ -161,6 +161,8 @@ void main() {
   vec3 ambient = FCOMB_SHADING == RENDER_SHADING_GLTF ? ambient_gltf(N, V, base, metallic) : frame.ambient.rgb * base;
   vec3 color = ambient * mix(1.0, occlusion_texel, m.factors.w) + m.emissive.rgb * emissive_texel;
   color += shade_material(N, V, v_world, base, metallic, lobe, m.brdf, s);
+  // KHR_materials_unlit: the base colour is the radiance.
+  if (FCOMB_SHADING == RENDER_SHADING_GLTF && m.flags.z != 0u) color = base;
   // After every derivative (the frame above): MASK drops the fragment.
   if (has(FEATURE_ALPHA_MASK) && alpha < m.emissive.a) discard;
   out_color = vec4(color, 1.0);

@@ -47,11 +47,11 @@ assert d['tonemap'] == 'pbr-neutral' and d['exposure_ev'] == 0 and d['exposure_s
 assert d['clipped_pixels'] == 0 and d['clipped_fraction'] == 0 and d['applied_to_output'] is True, d
 assert 0 <= d['exposed_over_1_fraction'] <= 1, d
 " || fail "render JSON"
-expect 0 "render glb exr" -- render "$s/sphere.glb" --out "$tmp/a.exr" "${small[@]}" --samples 1 --model phong
-expect 0 "exr twice" -- render "$s/sphere.glb" --out "$tmp/b.exr" "${small[@]}" --samples 1 --model phong
+expect 0 "render glb exr" -- render "$s/sphere.glb" --out "$tmp/a.exr" "${small[@]}" --samples 1 --model phong --shading paper
+expect 0 "exr twice" -- render "$s/sphere.glb" --out "$tmp/b.exr" "${small[@]}" --samples 1 --model phong --shading paper
 cmp -s "$tmp/a.exr" "$tmp/b.exr" || fail "two EXR renders differ byte for byte"
 # EXR is the linear radiance the metrics see: exposure and tone map are for PNG and the screen only.
-expect 0 "exr with exposure" -- render "$s/sphere.glb" --out "$tmp/c.exr" "${small[@]}" --samples 1 --model phong \
+expect 0 "exr with exposure" -- render "$s/sphere.glb" --out "$tmp/c.exr" "${small[@]}" --samples 1 --model phong --shading paper \
   --exposure 3 --tonemap none --json "$tmp/c.json"
 cmp -s "$tmp/a.exr" "$tmp/c.exr" || fail "--exposure changed the EXR"
 python3 -c "
@@ -88,21 +88,41 @@ expect 2 "missing --out" -- render "$s/sphere.gltf"
 # name the image.
 expect 0 "textured" -- render "$s/textured.gltf" --out "$tmp/t.png" "${small[@]}" --model blinn_phong --verbose \
   --json "$tmp/t.json"
-grep -q "variant: blinn_phong features base_color_texture+roughness_texture+alpha_mask" "$tmp/err" ||
+grep -q "variant: blinn_phong features base_color_texture+roughness_texture+alpha_mask+metallic_texture" "$tmp/err" ||
   fail "textured: --verbose does not list the variant"
 python3 -c "
 import json
 j = json.load(open('$tmp/t.json'))
 assert j['validation_messages'] == 0
 v = j['shading']['variants']
-assert [x['features'] for x in v] == ['base_color_texture+roughness_texture+alpha_mask'], v
+assert [x['features'] for x in v] == ['base_color_texture+roughness_texture+alpha_mask+metallic_texture'], v
+assert j['shading']['mode'] == 'gltf', j['shading']['mode']
 assert v[0]['culling'] == 'back' and v[0]['shader'] == 'shade_textured.frag', v
 m = j['shading']['materials'][0]
 assert m['textures'] == ['baseColor', 'metallicRoughness'] and m['n_per_pixel'] and m['alpha_mode'] == 'MASK', m
 assert j['scene']['images'] == 2 and j['scene']['samplers'] == 1, j['scene']
 " || fail "textured render JSON"
-expect 0 "textured, no per-pixel form" -- render "$s/textured.gltf" --out "$tmp/t2.png" "${small[@]}" --model f_kub
-grep -q "f_kub has no per-pixel form" "$tmp/err" || fail "textured f_kub: no warning about the roughness texture"
+expect 0 "textured, no per-pixel form" -- render "$s/textured.gltf" --out "$tmp/t2.png" "${small[@]}" --model f_kub \
+  --json "$tmp/t2.json"
+grep -q "f_kub has no per-pixel form; its roughness texture is shaded with f_comb_minimax" "$tmp/err" ||
+  fail "textured f_kub: no warning about the fallback"
+python3 -c "
+import json
+m = json.load(open('$tmp/t2.json'))['shading']['materials'][0]
+assert m['model'] == 'f_comb_minimax' and m['model_replaced'] == 'f_kub' and m['n_per_pixel'], m
+" || fail "textured f_kub: the JSON does not say the fallback"
+expect 0 "textured, factor rule" -- render "$s/textured.gltf" --out "$tmp/t3.png" "${small[@]}" --model f_kub \
+  --per-pixel-fallback factor
+grep -q "f_kub has no per-pixel form, so its highlight uses roughnessFactor" "$tmp/err" ||
+  fail "textured f_kub, factor: no warning about the roughness texture"
+expect 2 "textured, refuse rule" -- render "$s/textured.gltf" --out "$tmp/t4.png" "${small[@]}" --model f_kub \
+  --per-pixel-fallback refuse
+expect 2 "bad per-pixel fallback" -- render "$s/textured.gltf" --out "$tmp/t4.png" --per-pixel-fallback f_kub
+expect 2 "bad shading" -- render "$s/sphere.gltf" --out "$tmp/x.png" --shading pbr
+expect 2 "normalize is paper's" -- render "$s/sphere.gltf" --out "$tmp/x.png" --normalize
+expect 2 "phong is not a D" -- render "$s/sphere.gltf" --out "$tmp/x.png" --model phong
+expect 2 "bad view" -- render "$s/sphere.gltf" --out "$tmp/x.png" --view sideways
+expect 2 "bad default lights" -- render "$s/sphere.gltf" --out "$tmp/x.png" --default-lights none
 for bad in missing corrupt huge; do
   expect 2 "$bad image" -- render "$s/bad/${bad}_image.gltf" --out "$tmp/x.png"
   grep -q "image 0 '${bad}0.png'" "$tmp/err" || { fail "$bad image: the message does not name the image"; cat "$tmp/err"; }

@@ -464,6 +464,88 @@ TEST_F(TextureRenderTest, PerPixelRuleFallsBackRefusesOrKeepsTheFactor) {
   EXPECT_THROW(plan_shading(scene, o), InputError);
 }
 
+// KHR_materials_unlit and KHR_materials_emissive_strength are implemented; any other extension in extensionsUsed is
+// warned once by name and listed in the render JSON. Unlit in the glTF mode: the pixel is the base colour.
+TEST_F(TextureRenderTest, ExtensionsUnlitEmissiveStrengthAndTheIgnoredOnes) {
+  QuadSceneDesc d;
+  d.base_color = {0.6, 0.3, 0.1, 1.0};
+  d.emissive = {0.5, 0.0, 0.0};
+  QuadScene q = quad_scene(d);
+  q.doc.json["extensionsUsed"] = {"KHR_materials_sheen", "KHR_materials_unlit", "KHR_materials_emissive_strength",
+                                  "KHR_materials_sheen_x"};
+  q.doc.json["materials"][0]["extensions"] = {{"KHR_materials_unlit", nlohmann::json::object()},
+                                              {"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}};
+  write_quad_scene(dir / "ext.gltf", q);
+  const Scene scene = load_scene(dir / "ext.gltf");
+  EXPECT_EQ(scene.ignored_extensions, (std::vector<std::string>{"KHR_materials_sheen", "KHR_materials_sheen_x"}));
+  EXPECT_NE(std::find(scene.warnings.begin(), scene.warnings.end(),
+                      "extension KHR_materials_sheen is not implemented: ignored"),
+            scene.warnings.end());
+  EXPECT_EQ(scene_json(scene)["ignored_extensions"].size(), 2u);
+  ASSERT_EQ(scene.materials.size(), 1u);
+  EXPECT_TRUE(scene.materials[0].unlit);
+  EXPECT_FLOAT_EQ(scene.materials[0].emissive.r, 2.0f);
+  const Rendered r = render(scene, "f_comb", kSize, VK_SAMPLE_COUNT_1_BIT, {}, ShadingMode::gltf);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(channel(r.image, kSize / 2, kSize / 2, c), d.base_color[static_cast<std::size_t>(c)], 1e-6);
+  }
+  // A bad strength is one line and exit 2 (an InputError).
+  q.doc.json["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = -1.0;
+  write_quad_scene(dir / "bad.gltf", q);
+  EXPECT_THROW(load_scene(dir / "bad.gltf"), InputError);
+}
+
+// --view: the automatic view faces a thin asset's largest face (the quad lies in z = 0: front), the presets look
+// along their axes, and every corner of the bounds lands inside the image.
+TEST_F(TextureRenderTest, ViewPresetsFaceTheirAxesAndFrameTheBounds) {
+  Scene scene = load_quad(QuadSceneDesc{}, "view.gltf");
+  scene.camera.reset();
+  struct Case {
+    ViewPreset preset;
+    glm::dvec3 forward;
+  };
+  for (const Case& c :
+       {Case{ViewPreset::automatic, {0, 0, -1}}, Case{ViewPreset::front, {0, 0, -1}}, Case{ViewPreset::back, {0, 0, 1}},
+        Case{ViewPreset::right, {-1, 0, 0}}, Case{ViewPreset::left, {1, 0, 0}}, Case{ViewPreset::top, {0, -1, 0}}}) {
+    CameraOverrides o;
+    o.view = c.preset;
+    const View v = make_view(scene, o, 200, 100);
+    EXPECT_NEAR(glm::length(v.forward - c.forward), 0.0, 1e-9) << to_string(c.preset);
+    const glm::dmat4 vp = v.view_projection();
+    for (int k = 0; k < 8; ++k) {
+      const Bounds& b = scene.bounds;
+      const glm::dvec4 p((k & 1) ? b.max.x : b.min.x, (k & 2) ? b.max.y : b.min.y, (k & 4) ? b.max.z : b.min.z, 1.0);
+      const glm::dvec4 q = vp * p;
+      EXPECT_LE(std::abs(q.x / q.w), 1.0 + 1e-9) << to_string(c.preset);
+      EXPECT_LE(std::abs(q.y / q.w), 1.0 + 1e-9) << to_string(c.preset);
+    }
+  }
+  CameraOverrides quarter;
+  quarter.view = ViewPreset::three_quarter;
+  EXPECT_NE(make_view(scene, quarter, 64, 64).origin.find("three-quarter"), std::string::npos);
+}
+
+// Without lights in the file: the rig (key, fill, back) or the key light alone.
+TEST_F(TextureRenderTest, DefaultLightRigLightsEverySide) {
+  Scene scene = load_quad(QuadSceneDesc{}, "rig.gltf");
+  scene.lights.clear();
+  const View view = make_view(scene, {}, 64, 64);
+  LightOverrides rig;
+  rig.defaults = DefaultLights::rig;
+  const FrameLights lit = make_lights(scene, view, rig);
+  ASSERT_EQ(lit.lights.size(), 3u);
+  EXPECT_EQ(lit.origin, "default light rig");
+  double sum = 0.0;
+  bool from_behind = false;
+  for (const Light& l : lit.lights) {
+    sum += l.intensity;
+    from_behind = from_behind || glm::dot(-l.direction, view.forward) > 0.5;  // towards the light, away from the eye
+  }
+  EXPECT_NEAR(sum, 1.75 * kDefaultLightIntensity, 1e-12);
+  EXPECT_TRUE(from_behind);
+  EXPECT_EQ(make_lights(scene, view, {}).lights.size(), 1u);
+}
+
 // BLEND is drawn opaque (README, docs/rendering.md): the plan warns, the render JSON says so, and coverage is 1
 // where alpha is 0.25.
 TEST_F(TextureRenderTest, BlendIsDrawnOpaqueWithAWarning) {
