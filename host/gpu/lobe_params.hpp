@@ -15,7 +15,7 @@ struct alignas(16) LobeParams {
                        // F_COMB: q0, q1, q2, 0 with F_KUB2 = c (q0 + q1 u + q2 u^2) (LobeShape::c_factored)
   float epicenter[4];  // the minimax F_COMB's head quadratic; F_COMB: its F_KV = c (1 - 0.786 u) as 1, -0.786,
                        // 0, 0; other models: F_KV as a cubic in u, 1, -(0.786 + 1/n), 0.786/n, 0 (unread)
-  float shape[4];      // n, u_tail, u_connect, 0
+  float shape[4];      // n, u_tail, u_junction (-1: no head), 0
 };
 static_assert(offsetof(LobeParams, cubic) == 0);
 static_assert(offsetof(LobeParams, epicenter) == 16);
@@ -24,8 +24,8 @@ static_assert(sizeof(LobeParams) == 48);
 
 // The block for one instance: its LobeShape (head as epicenter, tail as cubic, (n, u_tail, u_junction) as shape;
 // a c-factored shape's quotients instead of its cubics).
-// Models without coefficients only fill shape.x = n; F_KUB/F_KUB2 have u_junction = -1 (never true). Conversion to
-// float rounds each value to nearest.
+// Models without coefficients get shape = (n, n, -1, 0) and the F_KV epicenter, and read only shape.x = n;
+// F_KUB/F_KUB2 have u_junction = -1 (never true). Conversion to float rounds each value to nearest.
 LobeParams lobe_params(const ModelInstance& m);
 
 // The GLSL model id (FCOMB_MODEL_* in shaders/include/fcomb/), the catalogue row's.

@@ -1,7 +1,7 @@
 // The catalogue: every specular function fcomb ships, one row each. The renderer's model list, the conformance
 // variants, the benchmark kernels, the error-budget candidates, the BRDF Explorer export, the report's labels and
-// CMake's op-count ids are all derived from this table (docs/adding-a-model.md): a new model is one row here,
-// its own files, and nothing else to list.
+// CMake's op-count ids are all derived from this table: a new model is one row here and its own files, plus the
+// switches and lists docs/adding-a-model.md names.
 //
 // A row's GLSL id is the FCOMB_MODEL_* (or, for benchmark-only kernels, FCOMB_BENCH_*) #define of the same name
 // in shaders/; tests/glsl/glsl_ids_test.cpp checks both directions, and CMake reads the op-count ids from those

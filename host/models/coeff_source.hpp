@@ -1,4 +1,5 @@
-// Where a cubic's coefficients and F_COMB's junction come from: an exact solve or the paper's printed formulas.
+// Where a cubic's coefficients and F_COMB's junction come from: an exact solve, the paper's printed formulas, or
+// (per_pixel_fit) fcomb's fits of the minimax F_COMB as functions of n.
 #pragma once
 
 #include <optional>
@@ -9,7 +10,7 @@ namespace fcomb {
 enum class CoeffSource {
   exact,              // the interpolation system solved in double
   paper_closed_form,  // the printed A, B, C / A2, B2, C2 formulas (sec. 2 and 3), evaluated literally
-  paper_fit,          // the printed power-of-two polynomials in n, valid for n in [5, 256] (F_KUB2 only)
+  paper_fit,          // the printed power-of-two polynomials in n, valid for n in [5, 256] (F_KUB2's: F_KUB2, F_COMB)
   per_pixel_fit,      // the minimax F_COMB's per-pixel functions of n (f_comb_minimax_pp.hpp; minimax F_COMB only)
 };
 

@@ -16,7 +16,7 @@ std::optional<double> connect_u_exact(const CubicCoefficients& kub2);
 // The printed "precise" formula, n in [5, 256] (DomainError outside). For n >= 32 as printed; for n < 32 the
 // print joins two fractions with a "·", which we read as "−" (the other root sign gives no real angle). Both are
 // the quadratic formula for F_KV = F_KUB2 with decimal fits of A2, B2, C2: they equal the root computed with the
-// paper's power-of-two fits to 1e-12 rad (tests/paper_formulas_test.cpp), not the root for exact coefficients.
+// paper's power-of-two fits to 1e-9 rad (tests/sources_test.cpp), not the root for exact coefficients.
 double connect_angle_paper_precise(double n);
 
 // The printed power-of-two polynomial (three pieces: n < 32, [32, 100), >= 100), n in [5, 256].

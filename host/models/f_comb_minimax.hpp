@@ -1,5 +1,5 @@
-// Minimax F_COMB: F_COMB's shape and cost (a quadratic at the peak, a cubic in the falloff, 0 in the tail) with
-// coefficients, junction and tail fitted per n by minimax against c^n on the host (project issue 6).
+// Minimax F_COMB: F_COMB's shape (a quadratic at the peak, a cubic in the falloff, 0 in the tail) with
+// coefficients, junction and tail fitted per n by minimax against c^n on the host (fcomb's own, beyond the paper).
 //
 // In u = n (1 - c) the lobe is f(u) = (1 - u/n)^n on [0, n] (-> e^-u as n grows) and the model is
 //   F(u) = q(u) = 1 + a1 u + a2 u^2              for u <= u_junction,
@@ -20,9 +20,10 @@
 
 namespace fcomb {
 
-// One material's minimax F_COMB. fcomb_f_comb (shaders/include/fcomb/f_comb.glsl) evaluates it unchanged, same
-// ops: FcombLobe.epicenter = {1, a1, a2, 0} (the quadratic as a cubic), .cubic = b, .shape = (n, u_tail,
-// u_junction, 0). The shader's missing clamp at 1 is safe: q(0) = 1, q decreases on [0, u_junction], p < 1.
+// One material's minimax F_COMB. fcomb_f_comb_minimax (shaders/include/fcomb/f_comb_minimax.glsl) evaluates it
+// with minimax_fcomb's comparisons from FcombLobe.epicenter = {1, a1, a2, 0} (the quadratic as a cubic, its 1 and 0
+// taken as constants), .cubic = b, .shape = (n, u_tail, u_junction, 0). The shader's missing clamp at 1 is safe:
+// q(0) = 1, q decreases on [0, u_junction], p < 1.
 struct MinimaxFcomb {
   double n = 0.0;
   std::array<double, 3> q{1.0, 0.0, 0.0};  // 1, a1, a2 (q[0] == 1 exactly)

@@ -1,7 +1,7 @@
 // F_PIECES (fcomb, beyond the paper): k cubic pieces of equal width in u = n (1 - c) over [0, u_tail], each a
 // minimax fit of c^n on its piece (Remez, remez.hpp), chosen in the shader by a cheap index (one mul, one
-// float-to-int, one clamp) and read from a small uniform array; 0 from u_tail on. For users who want max abs
-// error <= 1e-3, which F_COMB's shape cannot reach (its minimax floor is ~0.005).
+// float-to-int, one clamp) and taken from the block by selects or by one indexed load; 0 from u_tail on. For
+// users who want max abs error <= 1e-3, which F_COMB's shape cannot reach (its minimax floor is ~0.005).
 #pragma once
 
 #include <array>
@@ -26,7 +26,7 @@ struct CubicPieces {
 // (max_error says what it reached): an unreachable target never gets a worse fit than a reachable, larger one.
 CubicPieces fit_cubic_pieces(double n, double target = 1e-3);
 
-// The model: the shader's comparisons (index clamped to [0, k - 1]; u < u_tail ? max(piece, 0) : 0), c clamped.
+// The model: the shader's comparisons (index clamped to [0, k - 1]; u < u_tail ? clamp(piece, 0, 1) : 0), c clamped.
 double cubic_pieces(double c, const CubicPieces& p);
 
 // Piece i's cubic a0 + t (a1 + t (a2 + t a3)) at local t, unclamped (i in [0, k - 1]; the conformance harness

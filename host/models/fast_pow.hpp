@@ -1,6 +1,7 @@
-// fcomb's fast pow: c^n as exp2(n log2 c) with both functions replaced by pinned minimax cubics (issue 14 item 5),
-// the double-precision formula of fcomb_fast_pow (shaders/include/fcomb/fast_pow.glsl): the same split of c into
-// exponent and mantissa, the same cubics (fast_pow_constants.hpp, float32 values), the same floor at 2^-127.
+// fcomb's fast pow: c^n as exp2(n log2 c) with both functions replaced by pinned minimax cubics (why:
+// docs/lavapipe-costs.md, finding 4), the double-precision formula of fcomb_fast_pow
+// (shaders/include/fcomb/fast_pow.glsl): the same split of c into exponent and mantissa, the same cubics
+// (fast_pow_constants.hpp, float32 values), the same floor at 2^-127.
 // On the GPU the split and the exponent add are bit operations; here frexp and ldexp do them exactly for normal c.
 // A denormal c (below 2^-126) has no normal exponent to split: the shader's bit arithmetic reads it as
 // 2^-127 (1 + x') or 2^-126 (1 + x') with a garbage x'; that is mirrored from the float's bits below.

@@ -1,7 +1,7 @@
 // The one description every host-coefficient lobe model produces (F_KUB, F_KUB2, F_COMB, minimax F_COMB): in
 // u = n (1 - c), a head cubic up to a junction, a tail cubic up to a cut, 0 beyond. It is what the GPU evaluates
-// (gpu::lobe_params writes it into FcombLobe unchanged), so the GPU block, the conformance tolerances, the error
-// grid and the export read this and not each model's own parameters.
+// (gpu::lobe_params writes it into FcombLobe: the cubics as they are, or a c-factored shape's quotients), so the
+// GPU block, the conformance tolerances and the error grid read this and not each model's own parameters.
 #pragma once
 
 #include <array>

@@ -22,7 +22,7 @@ std::optional<Model> parse_model(std::string_view s);
 // Whether the model takes host-computed coefficients (and so a CoeffSource).
 constexpr bool has_coefficients(Model m) { return catalogue_entry(m).sources != 0; }
 // Whether `source` applies to `m` at all (paper_fit exists only for F_KUB2 and F_COMB; the minimax F_COMB is
-// fcomb's own fit and has only `exact`; models without coefficients take `exact`).
+// fcomb's own fit and has `exact` and `per_pixel_fit`; models without coefficients take `exact`).
 constexpr bool supports_source(Model m, CoeffSource source) { return catalogue_entry(m).takes_source(source); }
 
 // One model at one shininess with its coefficients resolved; evaluate with operator().

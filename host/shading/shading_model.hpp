@@ -1,13 +1,14 @@
-// The specular models the renderer can use: the lobes of fcomb::Model, f_comb_fit (F_COMB with the paper's
-// power-of-two fits evaluated in the shader), and the two physically based BRDFs of the paper's survey,
-// cook_torrance and low_abc (not lobes of c alone, so not in fcomb::Model or the conformance harness); each with
+// The specular models the renderer can use (the catalogue's kRender rows): the lobes of fcomb::Model, the in-shader
+// fits f_comb_fit (F_COMB with the paper's power-of-two fits) and f_comb_minimax_pp (the minimax F_COMB's block
+// from n), and the two physically based BRDFs of the paper's survey, cook_torrance and low_abc (not lobes of c
+// alone, so not in fcomb::Model; fcomb conform checks them with their own kernel, evaluate_brdf.comp); each with
 // its GLSL id (the FCOMB_MODEL specialization constant) and how its per-material parameters are made on the host.
 //
 // The physically based models take the material's shininess n through roughness_mapping.hpp: Beckmann
 // alpha^2 = 2 / (n + 2); ABC with C = 2, B matching c^n's half-width, A normalising. F0 = 0.04. Their specular
-// scale s (Material.base_color.a; shade.frag shades s f(L, V) (N.L) / pi where the lobes shade s F(c) / pi) is
-// chosen so that at the mirror configuration L = V = N (G = 1, F = F0, N.H = 1) the term equals the Blinn-Phong term
-// it is compared with:
+// scale s (Material.base_color.a; the paper shading mode shades s f(L, V) (N.L) / pi where the lobes shade
+// s F(c) / pi) is chosen so that at the mirror configuration L = V = N (G = 1, F = F0, N.H = 1) the term equals
+// the Blinn-Phong term it is compared with:
 //   unnormalised (default): 1, like c^n's peak:      cook_torrance s = 4 / (F0 D(1)) = 8 pi / ((n + 2) F0),
 //                                                    low_abc      s = 1 / (F0 A);
 //   --normalize: the normalised distribution's peak, cook_torrance s = 4 pi / F0 (then s f (N.L) / pi = D(1) =
@@ -48,10 +49,10 @@ std::vector<ShadingModel> all_shading_models();
 std::optional<ShadingModel> parse_shading_model(std::string_view name);
 std::string shading_model_names();  // "blinn_phong, phong, ..." for messages
 
-// The coefficient block for (model, n, source) and the source actually used. Models without coefficients, and
-// f_comb_fit, ignore `source` (reported as exact / paper_fit); a model that lacks the requested source throws
-// fcomb::DomainError unless `fallback_to_exact`, which substitutes the exact solve. n outside the source's domain
-// throws DomainError.
+// The coefficient block for (model, n, source) and the source actually used. Models without coefficients, the
+// BRDFs and the in-shader fits ignore `source` (reported as exact, or the fit's own source); a model that lacks
+// the requested source throws fcomb::DomainError unless `fallback_to_exact`, which substitutes the exact solve.
+// n outside the source's domain throws DomainError.
 struct CoefficientSet {
   ShadingModel model;
   double n = 0.0;

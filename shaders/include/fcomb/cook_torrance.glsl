@@ -10,7 +10,7 @@
 #include "lobe.glsl"
 
 // Renderer model id (a BRDF, not a lobe of c alone: not in fcomb::Model or lobe.glsl; fcomb conform runs it as
-// the variant cook_torrance with its own kernel; the renderer's list is host/shading/shading_model.cpp).
+// the variant cook_torrance with its own kernel; its row is in host/models/catalogue.hpp).
 #define FCOMB_MODEL_COOK_TORRANCE 20
 
 // Filament's MIN_N_DOT_V: N.V, N.L and V.H in denominators are at least this, so grazing angles stay finite.

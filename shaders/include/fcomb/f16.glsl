@@ -1,7 +1,8 @@
 #ifndef FCOMB_F16_GLSL
 #define FCOMB_F16_GLSL
-// The float16 path for the polynomial models (F_KV, F_KUB, F_KUB2, F_COMB). The including shader must enable
-// GL_EXT_shader_explicit_arithmetic_types_float16 (and the device shaderFloat16) before this include.
+// The float16 path for the polynomial models (F_KV, F_KUB, F_KUB2, F_COMB, the minimax F_COMB). The including
+// shader must enable GL_EXT_shader_explicit_arithmetic_types_float16 (and the device shaderFloat16) before this
+// include.
 //
 // These take t = 1 - c, not c: float16's step just below 1 is 2^-11, so c itself cannot resolve a lobe narrower
 // than ~1/2000 (c^100 jumps 5 % per ULP of c, c^1000 39 %). Compute t in float32, or as |N x H|^2 / (1 + N.H)

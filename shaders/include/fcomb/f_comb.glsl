@@ -7,8 +7,9 @@
 // c (1 - 0.786 u), and F_KUB2's c-form A c^3 + B c^2 + C c is c (q0 + q1 u + q2 u^2) (the host divides its cubic
 // in u by c = 1 - u/n: FcombLobe.cubic = (q0, q1, q2, 0)). So the junction picks three coefficients, two of them
 // against constants, and a two-step Horner and one multiply by c run: the same function as the two-cubic select
-// (fcomb_two_cubic_lobe on the cubic block), at a little more than F_KUB's cost on lavapipe where that costs more
-// (docs/lavapipe-costs.md). The quotients are copied to locals so that glslang emits selects, not branches.
+// over F_COMB's cubics in u (fcomb_two_cubic_lobe), with three block coefficients live instead of eight (why that
+// matters, and the timings: docs/lavapipe-costs.md, finding 3 and the formulation table).
+// The quotients are copied to locals so that glslang emits selects, not branches.
 // Domain: any c (c > 1 acts as 1; c <= 0 and NaN give 0), n in [1, 10000]. Result in [0, 1].
 // Error vs the double formula (float32): <= 1.2e-6 absolute for n in [1, 10000] (q's Horner: 4 roundings on
 // terms summing to <= 3, the product by c one more, u's rounding through q'; `fcomb conform` derives the

@@ -9,9 +9,9 @@
 // Error vs c^n: <= 0.0052 max abs for every n in [1, 10000] (0.0018 at n = 5), 8x below F_COMB's 0.042; F jumps
 // by 2E (<= 0.0104) at the junction. Error vs the double formula: as fcomb_cubic_lobe.
 // The coefficient select of fcomb_two_cubic_lobe with the head's first and last coefficients (1 and 0, exactly,
-// in every block) as constants: the same roundings, and on lavapipe a quarter cheaper, because the compiler keeps
-// two fewer block values live across the evaluations (docs/lavapipe-costs.md). Its cubics do not vanish at c = 0,
-// so F_COMB's c q(u) form does not apply. The block values are copied to locals so that glslang emits selects.
+// in every block) as constants: the same roundings, and two fewer block values for the compiler to keep live across
+// the evaluations (what that saves: docs/lavapipe-costs.md, finding 3). Its cubics do not vanish at c = 0, so
+// F_COMB's c q(u) form does not apply. The block values are copied to locals so that glslang emits selects.
 // Cost: 1 add, 1 mul, 1 cmp, 1 select (u), 1 cmp + 4 select (2 against constants), 3 mad, 1 max, 1 cmp,
 // 1 select. fp16: yes (fcomb_f_comb_minimax_f16).
 float fcomb_f_comb_minimax(float c, FcombLobe lobe) {

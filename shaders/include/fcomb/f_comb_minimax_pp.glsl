@@ -2,7 +2,7 @@
 #define FCOMB_F_COMB_MINIMAX_PP_GLSL
 #include "f_comb_minimax.glsl"
 
-// Per-pixel minimax F_COMB (fcomb, project issue 13): the minimax F_COMB's block computed in the shader from an n
+// Per-pixel minimax F_COMB (fcomb, beyond the paper): the minimax F_COMB's block computed in the shader from an n
 // given per pixel (e.g. from a roughness texture), so that engines need no per-material host coefficients and no
 // texture sampler. Evaluate the block once per pixel, then fcomb_f_comb_minimax(c, lobe) once per light.
 //
@@ -37,7 +37,7 @@ FcombLobe fcomb_minimax_pp_block(float n, vec4 h, vec4 b) {
   return lobe;
 }
 
-// The minimax F_COMB block from n (fcomb, issue 13): select the segment's coefficients, then one Horner in x = 1/n.
+// The minimax F_COMB block from n: select the segment's coefficients, then one Horner in x = 1/n.
 // Domain: any n (clamped to [1, 10000]; NaN gives an undefined but finite block). Use the block with
 // fcomb_f_comb_minimax, once per light.
 // Error vs c^n (with fcomb_f_comb_minimax): <= 0.00524 max abs for every real n in [1, 10000] (measured on 20000+

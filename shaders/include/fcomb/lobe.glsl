@@ -24,14 +24,17 @@
 // c^n by exp2(n log2 c) with two pinned minimax cubics and bit operations (fast_pow.glsl; fcomb's own).
 #define FCOMB_MODEL_FAST_POW 11
 
-// One material's lobe, computed on the host (fcomb::gpu::LobeParams mirrors it; std140 and std430 alike):
-//   cubic = (b0, b1, b2, b3): the cubic in its stable form p(u) = b0 + u (b1 + u (b2 + u b3)) (F_KUB, F_KUB2,
-//           and F_COMB's F_KUB2 part); unused by the other models.
-//   epicenter = F_COMB's F_KV part written as a cubic in u, exactly: c (1 - 0.786 u) with c = 1 - u/n is
-//           1 - (0.786 + 1/n) u + (0.786/n) u^2, so (1, -(0.786 + 1/n), 0.786/n, 0). Lets F_COMB select
-//           coefficients instead of branching between two polynomials.
-//   shape = (n, u_tail, u_connect, 0): shininess, the cubic's cut (0 for u >= u_tail), F_COMB's junction
-//           (F_KV for u <= u_connect).
+// One material's lobe in u = n (1 - c): a head up to a junction, a tail up to a cut, 0 beyond. Written by the host
+// (fcomb::gpu::lobe_params; fcomb::gpu::LobeParams mirrors it, std140 and std430 alike), or in the shader from n
+// for the per-pixel minimax F_COMB (fcomb_f_comb_minimax_from_n):
+//   cubic = the tail. (b0, b1, b2, b3), the stable form p(u) = b0 + u (b1 + u (b2 + u b3)) (F_KUB, F_KUB2, the
+//           minimax F_COMB's falloff); F_COMB: (q0, q1, q2, 0), F_KUB2's cubic divided by c = 1 - u/n, so that
+//           the falloff is c (q0 + q1 u + q2 u^2). 0 for the models without coefficients.
+//   epicenter = the head. The minimax F_COMB's quadratic (1, a1, a2, 0); F_COMB: (1, -0.786, 0, 0), F_KV as
+//           c (1 - 0.786 u) (fcomb_f_comb takes these from constants). Models without a head (unread): F_KV as a
+//           cubic in u, (1, -(0.786 + 1/n), 0.786/n, 0), so that every block of the same n is the same bytes.
+//   shape = (n, u_tail, u_junction, 0): shininess, the cut (0 for u >= u_tail), the junction (the head for
+//           u <= u_junction; -1, never true, without a head). Models without coefficients: (n, n, -1, 0).
 struct FcombLobe {
   vec4 cubic;
   vec4 epicenter;

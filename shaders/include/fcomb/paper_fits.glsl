@@ -12,7 +12,8 @@
 // of powers of two spanning fewer than 24 bits, so every combination is exact in float32 (folded or not) and
 // the n^2 terms that cancel in A2 + B2 + C2 cancel exactly.
 // Error vs the double formula: <= 2e-6 absolute (measured by `fcomb conform`). Cost: ~14 mad for the
-// coefficients, 1 sqrt + 1 div (tail: first minimum of the cubic), 4 mad (junction), then as fcomb_f_comb.
+// coefficients, 1 sqrt + 1 div (tail: first minimum of the cubic), 4 mad (junction), then the cosine clamp and a
+// two-cubic select in t (1 add, 1 cmp, 4 select, 3 mad, 1 clamp, 1 cmp, 1 select).
 
 // A2 = a2 n^2 + a1 n + a0; B2 = b3 n^3 + b2 n^2 + b1 n + b0 (two pieces); C2 = c2 n^2 + c1 n + c0.
 const float FCOMB_FIT_A2_2 = 1.0 / 16.0 + 1.0 / 64.0 + 1.0 / 1024.0 + 1.0 / 2048.0 + 1.0 / 65536.0;

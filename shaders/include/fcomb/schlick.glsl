@@ -6,9 +6,9 @@
 // (1 - t) / (n t + (1 - t)). t is saturated straight from the raw cosine, so c > 1 gives the peak 1 and c <= 0 or
 // NaN gives 0. For c in [0.5, 1], 1 - c is exact (Sterbenz) and 1 - t gives c back exactly; below 0.5 both
 // roundings together move c by at most 2^-25 absolute. Never n - n c: that cancels near c = 1 (n 2^-25 absolute).
-// Chosen for cost: on lavapipe this spelling measured 0.38-0.44x pow where c / (n (1 - c) + c), the same
-// roundings, measured 0.94-1.08x (the candidates and their float32 errors: shaders/bench/schlick_forms.glsl,
-// tests/schlick_forms_test.cpp, docs/lavapipe-costs.md).
+// Kept because it is stable and NaN gives 0; the other stable spellings cost the same and would do as well (the
+// candidates and their float32 errors: shaders/bench/schlick_forms.glsl, tests/schlick_forms_test.cpp; their
+// timings: docs/lavapipe-costs.md, the formulation table).
 // Domain: any c, n >= 1; the denominator n t + 1 - t >= 1 on [0, 1].
 // Error vs the double formula: <= 7.5 ULP of the result (t 1, 1 - t 1, n t 1, the sum 1, the quotient 2.5, and
 // 1 for t's own rounding seen through n t), plus 2^-25 / (n t + 1 - t) absolute for c < 0.5; measured 8.9e-8 max
