@@ -221,20 +221,33 @@ def speed(data):
     def ratio(x):
         return "" if x is None else f"{x:.2f}"
 
+    # The fragment columns with their IQR over the run's repetitions (the bench file's own stats).
+    fragment = {(f.get("scene"), f.get("name")): f for f in bench.get("fragment", [])}
+
+    def with_iqr(scene, name, key, median):
+        stats = fragment.get((scene, name), {}).get(key)
+        if median is None:
+            return ""
+        if not stats or "p25" not in stats:
+            return ratio(median)
+        return f"{median:.2f} [{stats['p25']:.2f}–{stats['p75']:.2f}]"
+
     def spread(name):
         values = [r[name] for r in runs if name in r]
         return f"{min(values):.2f}–{max(values):.2f} ({len(values)})" if len(values) > 1 else ""
 
     out = [f"| model | compute time / pow | range over the committed {kind[0]} runs (runs) | same, shuffled inputs | "
-           "full-screen pass / pow | Teapot render / pow | Teapot, net of its no-specular floor | "
+           "full-screen pass / pow [IQR] | Teapot render / pow [IQR] | Teapot, net of its no-specular floor [IQR] | "
            "max abs error, n in [32, 100) |",
            "|---|---|---|---|---|---|---|---|"]
     for m in report["models"]:
         band = next((b for b in m.get("bands") or [] if b["band"] == "[32, 100)"), None)
         error = sci(band["max_abs"]) if band else "—"
         out.append(f"| {label.get(m['name'], m['name'])} | {ratio(m.get('ratio_to_pow'))} | {spread(m['name'])} | "
-                   f"{ratio(m.get('ratio_to_pow_divergent'))} | {ratio(m.get('fragment_fullscreen_ratio_to_pow'))} | "
-                   f"{ratio(m.get('fragment_teapot_ratio_to_pow'))} | {ratio(m.get('fragment_teapot_net'))} | "
+                   f"{ratio(m.get('ratio_to_pow_divergent'))} | "
+                   f"{with_iqr('fullscreen', m['name'], 'ratio_to_pow', m.get('fragment_fullscreen_ratio_to_pow'))} | "
+                   f"{with_iqr('teapot', m['name'], 'ratio_to_pow', m.get('fragment_teapot_ratio_to_pow'))} | "
+                   f"{with_iqr('teapot', m['name'], 'net_ratio_to_pow', m.get('fragment_teapot_net'))} | "
                    f"{error} |")
     out += ["", f"CPU: {cpu_label(bench)}; {bench.get('device')} ({bench.get('driver')})."]
     return out
