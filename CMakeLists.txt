@@ -23,6 +23,8 @@ add_subdirectory(host)
 add_subdirectory(shaders)
 add_subdirectory(shaders/bench)
 add_subdirectory(host/bench)
+# Compile-only: the pipelines above created without memory, for drivers that compile but cannot run (docs/gpu-isa.md).
+add_subdirectory(host/isa)
 add_subdirectory(host/view)
 # The executables, from all the libraries above.
 add_subdirectory(host/cli)

@@ -178,3 +178,16 @@ add_executable(fcomb_pbr_render_tests render/pbr_render_test.cpp)
 target_link_libraries(fcomb_pbr_render_tests PRIVATE fcomb_render fcomb_render_test_scenes GTest::gtest_main)
 target_include_directories(fcomb_pbr_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # lavapipe_fixture.hpp
 fcomb_discover_vulkan_tests(fcomb_pbr_render_tests PREFIX "render." TIMEOUT 300)
+
+# Every model compiled by Mesa's AMD compiler (RADV/ACO) on null hardware, no GPU needed (docs/gpu-isa.md): the
+# counts of tools/radv_isa.py are the committed report/data/radv_isa.json's (same Mesa version and family, within
+# 10 %; the edited-copy checks show a moved count fails), skipped (77) where no RADV null device can be made.
+add_test(NAME radv_isa COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/isa/radv_isa_test.sh ${FCOMB_PYTHON}
+                               ${PROJECT_SOURCE_DIR}/tools/radv_isa.py $<TARGET_FILE:fcomb-core>
+                               ${PROJECT_SOURCE_DIR}/report/data/radv_isa.json)
+set_tests_properties(radv_isa PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# docs/gpu-isa.md's generated table is what the committed report/data/radv_isa.json gives.
+add_test(NAME radv_isa_doc COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/radv_isa.py table
+         ${PROJECT_SOURCE_DIR}/report/data/radv_isa.json ${PROJECT_SOURCE_DIR}/docs/gpu-isa.md --check)
+# How the tool reads a dump (a small one written in the test; no driver needed).
+add_test(NAME radv_isa_parse COMMAND ${FCOMB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/isa/radv_isa_parse_test.py)

@@ -8,7 +8,7 @@ find_package(glm CONFIG REQUIRED)
 add_library(fcomb_render_cli STATIC render_options.cpp compare.cpp render_report.cpp)
 target_link_libraries(fcomb_render_cli PUBLIC fcomb_render CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 
-# The subcommands both executables have (devices, coeffs, conform, bench) and the front end they share: no image,
+# The subcommands both executables have (devices, coeffs, conform, bench, isa) and the front end they share: no image,
 # glTF or window library below them.
 add_library(fcomb_cli_core STATIC
   app.cpp
@@ -16,11 +16,12 @@ add_library(fcomb_cli_core STATIC
   cmd_conform.cpp
   cmd_devices.cpp
   cmd_bench.cpp
+  cmd_isa.cpp
   vulkan_session.cpp
   exit_codes.cpp
 )
 target_include_directories(fcomb_cli_core PUBLIC ${PROJECT_SOURCE_DIR}/host)
-target_link_libraries(fcomb_cli_core PUBLIC fcomb_analysis fcomb_conform fcomb_bench fcomb_io CLI11::CLI11 glm::glm)
+target_link_libraries(fcomb_cli_core PUBLIC fcomb_analysis fcomb_conform fcomb_bench fcomb_isa fcomb_io CLI11::CLI11 glm::glm)
 # bench's default --assets (the fragment scenes) is the source tree's assets/.
 target_compile_definitions(fcomb_cli_core PRIVATE FCOMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -19,5 +19,6 @@ Command add_bench_command(CLI::App& app);
 Command add_report_command(CLI::App& app);
 Command add_export_brdf_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
+Command add_isa_command(CLI::App& app);
 
 }  // namespace fcomb::cli
