@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -81,29 +82,40 @@ TEST(MinimaxPp, ModelInstanceHoldsTheMirror) {
   EXPECT_THROW(ModelInstance(Model::f_comb, 80.0, CoeffSource::per_pixel_fit), DomainError);
 }
 
-// The per-pixel block stays a lobe: peak 1 exactly, never above 1, 0 from u = n on.
-// Past the junction F is monotone within 1e-5 for n >= 3 (5.2e-6 measured, near the cubic's root) and 1e-4 below
-// (6.8e-5 measured: the joint fit lets the falloff cubic wiggle; c^n itself decreases), which this pins.
+// The per-pixel block is a lobe in shape: peak 1 exactly, never above 1, 0 from u = n on -- but not monotone
+// everywhere. Past the junction the falloff cubic can turn up again before u = n: for n in about [1.87, 3.25] it
+// dips to (or through) its local minimum and rises towards c = 0, by up to 0.0040 at n ~ 2.32 (c ~ 1e-4, where
+// c^n ~ 1e-9) and by up to 3.0e-4 for n >= 3. The rise is part of the error the bound already covers (<= 0.0053);
+// this pins it as the largest rise above the running minimum over the whole lobe (not the step between
+// neighbouring samples), and where it happens.
 TEST(MinimaxPp, IsALobe) {
-  double worst_rise = 0.0, worst_rise_high = 0.0;
-  for (double n : dense_n(2001)) {
+  double worst_rise = 0.0, worst_rise_high = 0.0, rising_from = 1e300, rising_to = 0.0;
+  for (double n : dense_n(4001)) {
     const MinimaxPpLobe<double> l = minimax_pp_lobe(n);
     EXPECT_EQ(minimax_pp_u(0.0, l), 1.0);
     EXPECT_EQ(minimax_pp_u(n, l), 0.0);
-    double prev = 1.0;
-    for (int i = 1; i <= 2000; ++i) {
-      const double u = n * i / 2000, v = minimax_pp_u(u, l);
+    std::vector<double> us;
+    for (int i = 0; i <= 8000; ++i) us.push_back(n * i / 8000);
+    for (int k = 14; k <= 40; ++k) us.push_back(n * (1.0 - std::ldexp(1.0, -k)));  // towards c = 0
+    std::sort(us.begin(), us.end());
+    double running_min = 1.0, rise = 0.0;
+    for (double u : us) {
+      const double v = minimax_pp_u(u, l);
       EXPECT_LE(v, 1.0);
-      if (n * (i - 1) / 2000 > l.head[2]) {  // both samples past the junction (its jump is F's, ~2E)
-        (n < kMinimaxPpSplit ? worst_rise : worst_rise_high) =
-            std::max(n < kMinimaxPpSplit ? worst_rise : worst_rise_high, v - prev);
-      }
-      prev = v;
+      if (u <= l.head[2]) continue;  // the junction's jump is F's own (~2E), not a rise of the falloff
+      running_min = std::min(running_min, v);
+      rise = std::max(rise, v - running_min);
     }
+    double& worst = n < kMinimaxPpSplit ? worst_rise : worst_rise_high;
+    worst = std::max(worst, rise);
+    if (rise > 1e-5) rising_from = std::min(rising_from, n), rising_to = std::max(rising_to, n);
   }
-  std::printf("largest rise past the junction: %.3g (n < 3), %.3g (n >= 3)\n", worst_rise, worst_rise_high);
-  EXPECT_LE(worst_rise_high, 1e-5);
-  EXPECT_LE(worst_rise, 1e-4);
+  std::printf("largest rise above the running minimum: %.3g (n < 3), %.3g (n >= 3); above 1e-5 for n in [%.4g, %.4g]\n",
+              worst_rise, worst_rise_high, rising_from, rising_to);
+  EXPECT_LE(worst_rise, 0.0041);
+  EXPECT_LE(worst_rise_high, 3.1e-4);
+  EXPECT_GE(rising_from, 1.85);
+  EXPECT_LE(rising_to, 3.27);
 }
 
 }  // namespace

@@ -14,7 +14,8 @@ Method (numpy only):
      (n, u) grid (f = (1 - u/n)^n), head rows on [0, u_j], tail rows on [u_j, u_tail].
   3. Segment L (n in [1, 3)): the direct fits are not smooth there, so the junction is r n (r scanned, written
      as its least-squares quadratic in x) and the tail rows run to u = n; step 2 as above.
-  The shader cuts at u_tail = n (c <= 0): the tail cubic decreases through 0 before n, so max(p, 0) is the cut.
+  The shader cuts at u_tail = n (c <= 0) with max(p, 0) and no cut at the cubic's first minimum, so for n in about
+  [1.87, 3.25] the tail rises again before n (by up to 0.0040; tests/minimax_pp_test.cpp pins it).
   4. A dense check (2000 n log-spaced in [1, 10000], 4000 u each) prints the max error per range.
 With --write the constants (rounded to float32) replace the GENERATED blocks (clang-format off in C++) of
 shaders/include/fcomb/f_comb_minimax_pp.glsl and host/models/f_comb_minimax_pp_constants.hpp. The bound the
