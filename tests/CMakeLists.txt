@@ -32,6 +32,8 @@ add_test(NAME assets COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURR
 
 # The README's generated tables are what tools/readme_tables.py makes from the committed data under report/data/.
 add_test(NAME readme_tables COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/readme_tables.py check)
+# The numbers and run facts typed in the docs' prose hold for the committed data (tools/doc_claims.py).
+add_test(NAME doc_claims COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/doc_claims.py check)
 
 # Output safety end to end: full disk, inputs, folders, devices, FIFOs, streams, signals (README "Reliability").
 add_test(NAME output_safety COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_safety_test.sh $<TARGET_FILE:fcomb>

@@ -1,6 +1,7 @@
 // The cubics: interpolation nodes, the two forms, the tail rule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -52,6 +53,25 @@ TEST(Cubic, Fkub2PassesThroughItsNodes) {
     EXPECT_NEAR(cubic_u_form(k, u_at_level(kFkub2Q, n)), kFkub2Q, 1e-12) << n;
     EXPECT_NEAR(cubic_u_form(k, u_at_level(kFkub2G, n)), kFkub2G, 1e-12) << n;
     expect_zero_at_grazing(k);
+  }
+}
+
+// The README's sentence on the c-form (and cubic.hpp's): the largest c-form coefficient is |B|, 3.6e5 at n = 1000
+// and 3.6e7 at n = 10000 (F_KUB's; F_KUB2's is 1.6e5 and 1.6e7), while every b_k stays O(1): within [-2, 2] (1.8 at n
+// ~ 1.1).
+TEST(Cubic, CFormMagnitudesAreTheReadmes) {
+  auto largest = [](const CubicCoefficients& k) { return std::max({std::abs(k.A), std::abs(k.B), std::abs(k.C)}); };
+  const auto kub1000 = f_kub_coefficients(1000.0, CoeffSource::exact);
+  const auto kub10000 = f_kub_coefficients(10000.0, CoeffSource::exact);
+  EXPECT_EQ(largest(kub1000), std::abs(kub1000.B));
+  EXPECT_NEAR(largest(kub1000), 3.6e5, 0.05e5);
+  EXPECT_NEAR(largest(kub10000), 3.6e7, 0.05e7);
+  EXPECT_NEAR(largest(f_kub2_coefficients(1000.0, CoeffSource::exact)), 1.6e5, 0.05e5);
+  EXPECT_NEAR(largest(f_kub2_coefficients(10000.0, CoeffSource::exact)), 1.6e7, 0.05e7);
+  for (double n : shininess_samples()) {
+    for (const auto& k : {f_kub_coefficients(n, CoeffSource::exact), f_kub2_coefficients(n, CoeffSource::exact)}) {
+      for (double b : k.b) EXPECT_LE(std::abs(b), 2.0) << n;
+    }
   }
 }
 

@@ -161,7 +161,7 @@ TEST(MinimaxFcomb, OtherBandsAndLargeNLimit) {
   // The README's values at n = 5 and n = 80, to the printed two digits.
   EXPECT_NEAR(fit_minimax_fcomb(5.0).max_error, 0.0018, 0.00005);
   EXPECT_NEAR(fit_minimax_fcomb(80.0).max_error, 0.0050, 0.00005);
-  // n -> inf fits e^-u: E = 0.005191 (cross-checked by a linear program on a grid), approached from below.
+  // n -> inf fits e^-u: E = 0.005191 (Remez's equioscillation value), approached from below.
   EXPECT_NEAR(fit_minimax_fcomb(10000.0).max_error, 0.005189, 2e-6);
 }
 

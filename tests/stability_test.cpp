@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include "models/f_comb.hpp"
 #include "models/f_kub.hpp"
@@ -48,6 +50,26 @@ TEST(Stability, CFormLosesPrecisionAndUFormDoesNot) {
     EXPECT_LT(float32_errors(f_kub2_coefficients(n, CoeffSource::exact)).u_form, 2e-6) << n;
   }
   RecordProperty("c_form_error_n1000", std::to_string(kub.c_form));
+}
+
+// The README's Stability paragraph: F_KUB's c-form in float32 is off by 1.2e-4 at n = 80, 1.9e-3 at 256, 0.031 at
+// 1000 and 3.0 at 10000 (each held to 10 % here, the README's two digits); the u-form within 2e-6 for every n in
+// [1, 10000] (400 log-spaced n and the table's edges, both cubics).
+TEST(Stability, TheReadmeFigures) {
+  const std::pair<double, double> figures[] = {{80.0, 1.2e-4}, {256.0, 1.9e-3}, {1000.0, 0.031}, {10000.0, 3.0}};
+  for (const auto& [n, typed] : figures) {
+    const double measured = float32_errors(f_kub_coefficients(n, CoeffSource::exact)).c_form;
+    std::printf("F_KUB c-form float32 error at n = %g: %.3g (README: %g)\n", n, measured, typed);
+    EXPECT_NEAR(measured, typed, 0.1 * typed) << n;
+  }
+  double worst = 0.0;
+  for (int i = 0; i <= 400; ++i) {
+    const double n = i == 400 ? 10000.0 : std::exp(std::log(10000.0) * i / 400);
+    worst = std::max({worst, float32_errors(f_kub_coefficients(n, CoeffSource::exact)).u_form,
+                      float32_errors(f_kub2_coefficients(n, CoeffSource::exact)).u_form});
+  }
+  std::printf("u-form float32 error, n in [1, 10000]: %.3g\n", worst);
+  EXPECT_LT(worst, 2e-6);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@ namespace fcomb {
 
 // Coefficients of one cubic lobe at one shininess, in both forms and with the tail point.
 //
-// Stable form: p = b0 + u (b1 + u (b2 + u b3)), u = n (1 - c). The c-form coefficients reach ~1e5 at n = 1000 and
+// Stable form: p = b0 + u (b1 + u (b2 + u b3)), u = n (1 - c). The c-form coefficients reach ~4e5 at n = 1000 and
 // cancel to ~1 near c = 1 (float32 Horner in c loses ~1e-2 there); the b_k stay O(1) for every n, and u is small
 // where the lobe is large, so this form keeps float32 near its rounding error. The host converts in double.
 //

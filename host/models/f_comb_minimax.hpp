@@ -11,7 +11,8 @@
 // falls with u_tail. At the optimum all three are equal, E = 0.0018 at n = 5 rising to 0.0052 as n -> inf.
 // Then p errs by +E at u_tail, so p(u_tail) = f(u_tail) - E = 0: the tail is continuous (for n >= 5; below, the
 // step is < 7e-4). At the junction q and p err by E with opposite signs: F jumps by 2E (0.0104 at large n).
-// Continuity is not imposed: its joint optimum (a linear program on a grid, n -> inf) has E = 0.0060, 16 % more,
+// Continuity is not imposed: its joint optimum (a linear program on a grid, n -> inf, run once
+// while designing and not repeated by a test) has E = 0.0060, 16 % more,
 // at the 0.006 target itself.
 #pragma once
 
