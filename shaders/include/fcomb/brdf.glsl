@@ -1,6 +1,6 @@
 // Vector-level entry point for the physically based specular BRDFs (Cook-Torrance, Löw ABC): the four cosines from
 // N, L, V and one switch over the model id, which folds away when the id is a specialization constant.
-// Library GLSL: no #version, no bindings; Vulkan GLSL 450 and GLSL ES 3.10.
+// Library GLSL: no #version, no bindings; Vulkan GLSL 450 and GLSL ES 3.00 and later.
 #ifndef FCOMB_BRDF_GLSL
 #define FCOMB_BRDF_GLSL
 #include "cook_torrance.glsl"

@@ -1,6 +1,6 @@
 // Torrance-Sparrow / Cook-Torrance microfacet specular: Beckmann D, Schlick F, Cook-Torrance G, as separate small
 // functions (Filament style) and the full BRDF. Double-precision references: host/models/cook_torrance.hpp.
-// Library GLSL: no #version, no bindings; Vulkan GLSL 450 and GLSL ES 3.10.
+// Library GLSL: no #version, no bindings; Vulkan GLSL 450 and GLSL ES 3.00 and later.
 // The error bounds below are derived from the Vulkan precision rules, not measured function by function; fcomb
 // conform checks the whole BRDF (variant cook_torrance, shaders/conform/evaluate_brdf.comp) against the double one
 // with its own derived bound (host/conform/tolerance.hpp, expected_brdf_values), and

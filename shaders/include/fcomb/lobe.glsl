@@ -1,8 +1,14 @@
 // fcomb lobe basics: model ids, the per-material parameter block, the clamped cosine and u = n (1 - c).
-// Library GLSL: no #version, no bindings; Vulkan GLSL 450 and GLSL ES 3.10. Include with
+// Library GLSL: no #version, no bindings; Vulkan GLSL 450, GLSL ES 3.00 (WebGL2) and later. Include with
 // GL_GOOGLE_include_directive, or use the single-file build.
 #ifndef FCOMB_LOBE_GLSL
 #define FCOMB_LOBE_GLSL
+
+// GLSL ES 1.00 (WebGL 1; a shader with no #version) lacks what the pack uses (mix with a bvec, bit casts and shifts,
+// switch): one readable error here instead of two dozen unrelated ones further down.
+#if defined(GL_ES) && __VERSION__ < 300
+#error fcomb needs GLSL ES 3.00 or later (WebGL2: start the shader with #version 300 es) or GLSL 450
+#endif
 
 // Model ids: the catalogue's (host/models/catalogue.hpp, one row per id; tests/glsl/glsl_ids_test.cpp checks
 // both ways, and CMake reads the op-count kernels' ids from these #defines).

@@ -1,7 +1,7 @@
 // Löw et al.'s microfacet BRDF with the ABC-like distribution (J. Löw, J. Kronander, A. Ynnerman, J. Unger, "BRDF
 // Models for Accurate and Efficient Rendering of Glossy Surfaces", ACM TOG 31(1), 2012), with Schlick's F and the
 // Cook-Torrance G of cook_torrance.glsl. Double-precision references: host/models/low_abc.hpp.
-// Library GLSL: no #version, no bindings; Vulkan GLSL 450 and GLSL ES 3.10.
+// Library GLSL: no #version, no bindings; Vulkan GLSL 450 and GLSL ES 3.00 and later.
 // Error bounds: derived from the Vulkan precision rules, not measured function by function (as cook_torrance.glsl).
 #ifndef FCOMB_LOW_ABC_GLSL
 #define FCOMB_LOW_ABC_GLSL
