@@ -16,11 +16,14 @@ add_library(fcomb_models STATIC
   models/low_abc.cpp
   models/roughness_mapping.cpp
   gpu/lobe_params.cpp
+  gpu/lobe_block_json.cpp
   gpu/pieces_params.cpp
 )
 add_library(fcomb::models ALIAS fcomb_models)
 target_include_directories(fcomb_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fcomb_models PUBLIC fmt::fmt)
+# nlohmann_json only inside this build: gpu/lobe_block_json (the `coeffs --json` block) is not installed, so the
+# package's users do not need it.
+target_link_libraries(fcomb_models PUBLIC fmt::fmt $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # fcomb_analysis: error metrics over c grids and the paper-claims reproduction.
 # The committed benchmark (report/data/bench.json) is embedded, so the error budget's default costs are that file's

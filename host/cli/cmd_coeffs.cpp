@@ -1,5 +1,6 @@
 // `fcomb coeffs`: the uniforms a shader gets for one material, in both cubic forms, with tail and junction (and
-// the minimax F_COMB's fitted peak quadratic, falloff cubic, cuts and measured error).
+// the minimax F_COMB's fitted peak quadratic, falloff cubic, cuts and measured error), and the ready GPU block
+// (struct FcombLobe, float32 as uploaded; gpu/lobe_block_json.hpp).
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -9,6 +10,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "gpu/lobe_block_json.hpp"
+#include "gpu/lobe_params.hpp"
 #include "io/output_files.hpp"
 #include "models/domain.hpp"
 #include "models/lobe_variable.hpp"
@@ -70,6 +73,16 @@ void print_minimax(const MinimaxFcomb& x) {
              x.junction_jump, x.tail_jump);
 }
 
+// The block as the shader reads it (struct FcombLobe), float32 as uploaded: what an integrator copies.
+void print_gpu_block(const ModelInstance& m) {
+  const gpu::LobeParams p = gpu::lobe_params(m);
+  auto vec4 = [](const float(&v)[4]) {
+    return fmt::format("vec4({:.9g}, {:.9g}, {:.9g}, {:.9g})", v[0], v[1], v[2], v[3]);
+  };
+  fmt::print("  GPU block   FcombLobe(cubic = {}, epicenter = {}, shape = {}), model id {}\n", vec4(p.cubic),
+             vec4(p.epicenter), vec4(p.shape), gpu::glsl_model_id(m.model()));
+}
+
 int run(const CoeffsOptions& o) {
   const auto source = parse_coeff_source(o.source);
   if (!source) throw DomainError("--source must be exact, paper_closed_form or paper_fit, not '" + o.source + "'");
@@ -119,6 +132,8 @@ int run(const CoeffsOptions& o) {
       print_minimax(*x);
       j = minimax_json(*x);
     }
+    print_gpu_block(inst);
+    j["gpu_block"] = gpu::lobe_block_json(inst);
     out["models"][std::string(to_string(m))] = j;
   }
   if (!o.json_path.empty()) io::write_file_atomically(o.json_path, out.dump(2) + "\n");

@@ -8,12 +8,15 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <bit>
+#include <cstdint>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "bench/bench_spirv.hpp"
 #include "bench/kernels.hpp"
+#include "gpu/lobe_block_json.hpp"
 #include "gpu/lobe_params.hpp"
 #include "models/catalogue.hpp"
 #include "models/model.hpp"
@@ -54,6 +57,54 @@ TEST(GlslIds, EveryCatalogueRowHasItsDefine) {
     ASSERT_NE(it, defines.end()) << e.name << ": no FCOMB_MODEL_" << upper(e.name) << " in the GLSL";
     EXPECT_EQ(it->second, e.glsl_id) << e.name;
   }
+}
+
+// `fcomb coeffs --json`'s gpu_block (gpu::lobe_block_json) is the block the shader reads: the members of
+// `struct FcombLobe` in lobe.glsl by name and in order, a FCOMB_MODEL_ define the GLSL has with the block's id,
+// and the float32 values (and their bits) that lobe_params uploads, for every host-coefficient model.
+TEST(GlslIds, GpuBlockJsonIsTheShadersBlock) {
+  std::ifstream in(std::filesystem::path(FCOMB_GLSL_LIBRARY_DIR) / "lobe.glsl");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string lobe = text.str();
+  std::smatch body;
+  ASSERT_TRUE(std::regex_search(lobe, body, std::regex(R"(struct FcombLobe \{([^}]*)\};)")));
+  std::vector<std::string> members;
+  const std::string b = body[1].str();
+  const std::regex member(R"(vec4 (\w+);)");
+  for (std::sregex_iterator it(b.begin(), b.end(), member), end; it != end; ++it) members.push_back((*it)[1].str());
+  ASSERT_EQ(members.size(), 3u);
+  const auto defines = glsl_defines();
+  int checked = 0;
+  for (Model m : kAllModels) {
+    if (!has_coefficients(m)) continue;
+    for (double n : {1.0, 5.0, 80.0, 1000.0, 10000.0}) {
+      const ModelInstance inst(m, n);
+      const nlohmann::json j = gpu::lobe_block_json(inst);
+      EXPECT_EQ(j.at("struct"), "FcombLobe");
+      const std::string define = j.at("model_define");
+      ASSERT_TRUE(define.starts_with("FCOMB_"));
+      const auto it = defines.find(define.substr(6));
+      ASSERT_NE(it, defines.end()) << define;
+      EXPECT_EQ(it->second, j.at("model_id").get<int>()) << define;
+      const gpu::LobeParams p = gpu::lobe_params(inst);
+      const float* uploaded[] = {p.cubic, p.epicenter, p.shape};
+      std::vector<std::string> keys;
+      for (const auto& [key, value] : j.at("members").items()) keys.push_back(key);
+      EXPECT_EQ(keys, members);
+      for (std::size_t k = 0; k < members.size(); ++k) {
+        for (int i = 0; i < 4; ++i) {
+          const float value = static_cast<float>(j.at("members").at(members[k]).at(i).get<double>());
+          EXPECT_EQ(std::bit_cast<std::uint32_t>(value), std::bit_cast<std::uint32_t>(uploaded[k][i]))
+              << define << " n = " << n << " " << members[k] << "[" << i << "]";
+          EXPECT_EQ(j.at("float32_bits").at(members[k]).at(i),
+                    fmt::format("0x{:08x}", std::bit_cast<std::uint32_t>(uploaded[k][i])));
+        }
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 20);
 }
 
 TEST(GlslIds, EveryModelDefineHasARow) {
