@@ -21,6 +21,8 @@ import re
 import sys
 import textwrap
 
+from fcomb_tools import write_atomically
+
 INCLUDE = re.compile(r'^\s*#\s*include\s+(["<])([^">]+)[">]\s*(//.*)?$')
 DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(\S*)")
 
@@ -82,13 +84,6 @@ class Amalgamator:
             else:
                 out.append(line.rstrip() + "\n")
         out.append(f"// ---- end {self.rel(path)} ----\n")
-
-
-def write_atomically(path, text):
-    tmp = f"{path}.tmp{os.getpid()}"
-    with open(tmp, "w", encoding="utf-8", newline="\n") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def main():

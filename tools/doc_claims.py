@@ -13,25 +13,15 @@ Usage:
 
 Exit codes: 0 ok, 1 a check failed, 2 bad usage or bad input (one line on stderr). Only the standard library.
 """
-import json
 import os
 import re
 import sys
 
-
-class BadInput(Exception):
-    pass
+from fcomb_tools import BadInput, load_json
 
 
-def load_json(root, rel):
-    path = os.path.join(root, rel)
-    try:
-        with open(path, encoding="utf-8") as f:
-            return json.load(f)
-    except OSError as e:
-        raise BadInput(f"{path}: {e.strerror}")
-    except json.JSONDecodeError as e:
-        raise BadInput(f"{path}: not JSON ({e.msg} at line {e.lineno})")
+def load(root, rel):
+    return load_json(os.path.join(root, rel))
 
 
 def teapot_net(bench):
@@ -46,9 +36,9 @@ def teapot_net(bench):
 
 def fragment_net_runs(root):
     """docs/lavapipe-costs.md Finding 5: which lobes cost more or less than pow's lobe net of the Teapot's floor."""
-    readme_runs = [teapot_net(load_json(root, p)) for p in
+    readme_runs = [teapot_net(load(root, p)) for p in
                    ("report/data/bench.json", "report/data/reruns/bench_1.json", "report/data/reruns/bench_2.json")]
-    breakdown = teapot_net(load_json(root, "report/data/bench_fragment.json"))
+    breakdown = teapot_net(load(root, "report/data/bench_fragment.json"))
     every = readme_runs + [breakdown]
     failed = []
 
@@ -92,7 +82,7 @@ def fragment_net_runs(root):
 
 def per_pixel_op_counts(root):
     """docs/engine-integration.md: the per-pixel minimax's SPIR-V instruction counts, both spellings."""
-    ops = load_json(root, "report/data/bench_per_pixel.json")["op_counts"]
+    ops = load(root, "report/data/bench_per_pixel.json")["op_counts"]
     one, both = ops["f_comb_minimax_pp"]["total"], ops["f_comb_minimax_pp_both"]["total"]
     return [("docs/engine-integration.md", f"| {one} (both-segments spelling: {both}) |")], []
 
@@ -103,7 +93,7 @@ BUILTIN_BOUND = {"blinn_phong", "phong", "schlick", "spherical_gaussian"}
 
 def conformance_tolerance_use(root):
     """docs/conformance.md: how much of their tolerance the models use on the committed run."""
-    conform = load_json(root, "report/data/conform.json")
+    conform = load(root, "report/data/conform.json")
     by = {v["name"]: v["max_tolerance_ratio"] for v in conform["variants"]}
     poly = [v["max_tolerance_ratio"] for v in conform["variants"]
             if v["name"] not in BUILTIN_BOUND and v.get("block") != "brdf"]

@@ -24,12 +24,13 @@ constants meet is pinned by tests/minimax_pp_test.cpp (dense real n, double mirr
 import argparse
 import json
 import pathlib
-import re
 import subprocess
 import sys
 import tempfile
 
 import numpy as np
+
+from fcomb_tools import BadInput, replace_source_block
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SPLIT = 3.0
@@ -132,12 +133,10 @@ def cpp_block(seg):
 
 
 def replace_block(path, text):
-    src = path.read_text()
-    new, k = re.subn(r"(// BEGIN GENERATED[^\n]*\n).*?(// END GENERATED)", lambda m: m.group(1) + text + "\n" + m.group(2),
-                     src, flags=re.S)
-    if k != 1:
-        sys.exit(f"{path}: no GENERATED block")
-    path.write_text(new)
+    try:
+        replace_source_block(path, text + "\n", "fit_minimax_pp.py")
+    except BadInput as e:
+        sys.exit(str(e))
 
 
 def main():

@@ -10,9 +10,9 @@ B is `formulations` (default: the throughput runs, every kernel), `per-pixel` (t
 lights) or `fragment-breakdown` (what a fragment pass's time is made of, both scenes). The block sits between `<!-- BEGIN generated:B -->` and `<!-- END generated:B -->`.
 Exit codes: 0 done / equal, 1 differs, 2 bad usage or input.
 """
-import json
 import sys
 
+from fcomb_tools import BadInput, breakdown_shares, load_json, median_iqr, update_block
 
 
 def fail(msg):
@@ -33,7 +33,7 @@ def table(bench):
         cells = []
         for d in ("coherent", "divergent"):
             r = runs[d][name]["ratio_to_pow"]
-            cells.append(f"{r['median']:.2f} [{r['p25']:.2f}, {r['p75']:.2f}]")
+            cells.append(median_iqr(r))
         note = runs["coherent"][name]["note"] or "the library's form"
         lines.append(f"| `{name}` | {note} | {cells[0]} | {cells[1]} |")
     n = bench["throughput"][0]
@@ -59,7 +59,7 @@ def per_pixel_table(bench):
         cells = []
         for lights in (1, 4):
             r = runs[lights][name]["ratio_to_pow"]
-            cells.append(f"{r['median']:.2f} [{r['p25']:.2f}, {r['p75']:.2f}]")
+            cells.append(median_iqr(r))
         lines.append(f"| `{name}` | {cells[0]} | {cells[1]} |")
     n = bench["per_pixel"][0]
     lines.append("")
@@ -103,17 +103,16 @@ def breakdown_table(bench, rerun=None):
         for s in scenes:
             r = rows[(s, part)]
             q = r["ratio_to_pow"]
-            cells += [f"{r['ms']['median']:.2f}", f"{q['median']:.2f} [{q['p25']:.2f}, {q['p75']:.2f}]"]
+            cells += [f"{r['ms']['median']:.2f}", median_iqr(q)]
             if again:
                 cells.append(f"{again[(s, part)]['ratio_to_pow']['median']:.2f}")
         lines.append(f"| `{part}` | {what} | " + " | ".join(cells) + " |")
-    med = {k: r["ratio_to_pow"]["median"] for k, r in rows.items()}
+    shares = breakdown_shares(bench)
     lines.append("")
     lines.append("Shares of pow's pass, as differences of the medians above (full screen / Teapot): " + "; ".join(
-        f"{label} {med[('fullscreen', b)] - (med[('fullscreen', a)] if a else 0):.2f} / "
-        f"{med[('teapot', b)] - (med[('teapot', a)] if a else 0):.2f}"
-        for label, a, b in [("clear", None, "clear"), ("geometry, rasterisation and writes", "clear", "flat"),
-                            ("shading without the lobe", "flat", "no_specular"), ("the lobe", "no_specular", "pow")]
+        f"{label} {shares['fullscreen'][key]:.2f} / {shares['teapot'][key]:.2f}"
+        for label, key in [("clear", "clear"), ("geometry, rasterisation and writes", "geometry"),
+                           ("shading without the lobe", "shading"), ("the lobe", "lobe")]
     ) + ".")
     w = rows[("fullscreen", "pow")]
     reps = w["ms"]["count"]
@@ -148,35 +147,23 @@ def main(argv):
         fail("usage: formulations_table.py BENCH_JSON DOC [--block formulations|per-pixel|fragment-breakdown] "
              "[--check]")
     bench_path, doc_path = args
-    begin, end = f"<!-- BEGIN generated:{block_name} -->", f"<!-- END generated:{block_name} -->"
     try:
-        with open(bench_path) as f:
-            bench = json.load(f)
-        with open(doc_path) as f:
-            doc = f.read()
+        bench = load_json(bench_path)
         if rerun_path is not None:
             if block_name != "fragment-breakdown":
                 fail("--rerun is for the fragment-breakdown block")
-            with open(rerun_path) as f:
-                block = breakdown_table(bench, json.load(f))
+            block = breakdown_table(bench, load_json(rerun_path))
         else:
             block = makers[block_name](bench)
-    except (OSError, ValueError, KeyError, TypeError, IndexError) as e:
+        same = update_block(doc_path, block_name, block, check)
+    except BadInput as e:
+        fail(str(e))
+    except (ValueError, KeyError, TypeError, IndexError) as e:
         fail(f"{e.__class__.__name__}: {e}")
-    if begin not in doc or end not in doc:
-        fail(f"{doc_path} has no generated:{block_name} block")
-    head, rest = doc.split(begin, 1)
-    _, tail = rest.split(end, 1)
-    new = f"{head}{begin}\n{block}\n{end}{tail}"
-    if check:
-        if new != doc:
-            print(f"{doc_path}: the {block_name} table differs from {bench_path} (run tools/formulations_table.py)")
-            return 1
-        return 0
-    with open(doc_path, "w") as f:
-        f.write(new)
+    if not same:
+        print(f"{doc_path}: the {block_name} table differs from {bench_path} (run tools/formulations_table.py)")
+        return 1
     return 0
-
 
 if __name__ == "__main__":
     sys.exit(main(sys.argv))

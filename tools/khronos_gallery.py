@@ -27,6 +27,8 @@ import pathlib
 import subprocess
 import sys
 
+from fcomb_tools import atomic_path, write_atomically
+
 SKIP = 77
 
 
@@ -88,10 +90,9 @@ def gallery(rows, out_png, per_row=2):
                 img = mpimg.imread(path)
                 ax.imshow(img[..., :3] if img.ndim == 3 else img)
     fig.tight_layout(pad=0.3)
-    tmp = pathlib.Path(out_png).with_name(f".{pathlib.Path(out_png).name}.{os.getpid()}.tmp.png")
-    fig.savefig(tmp, dpi=150)
+    with atomic_path(out_png) as tmp:
+        fig.savefig(tmp, dpi=150, format="png")
     plt.close(fig)
-    os.replace(tmp, out_png)
 
 
 def main(argv):
@@ -177,9 +178,7 @@ def main(argv):
                                 f"highlights ({m['metal_median']} vs {m['dielectric_median']}, image height {h})")
     if rows:
         gallery(rows, out / "gallery.png")
-    tmp = out / f".gallery.json.{os.getpid()}.tmp"
-    tmp.write_text(json.dumps(measures, indent=2) + "\n")
-    os.replace(tmp, out / "gallery.json")
+    write_atomically(out / "gallery.json", json.dumps(measures, indent=2) + "\n")
     for f in failures:
         print(f"khronos_gallery: check failed: {f}", file=sys.stderr)
     return 1 if (a.check and failures) else (2 if len(rows) == 0 else 0)

@@ -53,6 +53,8 @@ import subprocess
 import sys
 import tempfile
 
+from fcomb_tools import BadInput, update_block, write_atomically
+
 ZSTD_MAGIC = b"\x28\xb5\x2f\xfd"
 SCALAR_ARITH = re.compile(r"^v(add|sub|mul|div|sqrt|min|max|fmadd\w*|fmsub\w*|fnmadd\w*)ss$")
 SKIP = 77
@@ -126,9 +128,7 @@ def save_run(path, run):
     runs = load_runs(target) if target.exists() else []
     runs = [r for r in runs if not (r.get("driver") == run["driver"] and same_kind(r.get("cpu"), run["cpu"]))]
     runs.append(run)
-    tmp = target.with_name(f".{target.name}.{os.getpid()}.tmp")
-    tmp.write_text(json.dumps({"runs": runs}, indent=2) + "\n")
-    os.replace(tmp, target)
+    write_atomically(target, json.dumps({"runs": runs}, indent=2) + "\n")
 
 
 def run_bench(fcomb, kernels, cache_dir):
@@ -281,24 +281,17 @@ def table_mode(argv):
         argv = argv[:i] + argv[i + 2:]
     if len(argv) not in (2, 3) or (len(argv) == 3 and argv[2] != "--check"):
         raise Refused("usage: lavapipe_jit.py table JSON DOC [--block jit|jit-fragment] [--check]")
-    BEGIN, END = f"<!-- BEGIN generated:{block_name} -->", f"<!-- END generated:{block_name} -->"
     try:
         block = runs_markdown(load_runs(argv[0]), block_name)
-        doc = pathlib.Path(argv[1]).read_text()
+        same = update_block(argv[1], block_name, block, check=len(argv) == 3)
+    except BadInput as e:
+        raise Refused(str(e))
     except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
         raise Refused(f"{e.__class__.__name__}: {e}")
-    if BEGIN not in doc or END not in doc:
-        raise Refused(f"{argv[1]} has no generated:{block_name} block")
-    head, rest = doc.split(BEGIN, 1)
-    _, tail = rest.split(END, 1)
-    new = f"{head}{BEGIN}\n{block}\n{END}{tail}"
-    if len(argv) == 3:
-        if new != doc:
-            print(f"lavapipe_jit: {argv[1]}'s {block_name} block differs from {argv[0]} (run without --check)",
-                  file=sys.stderr)
-            return 1
-        return 0
-    pathlib.Path(argv[1]).write_text(new)
+    if not same:
+        print(f"lavapipe_jit: {argv[1]}'s {block_name} block differs from {argv[0]} (run without --check)",
+              file=sys.stderr)
+        return 1
     return 0
 
 

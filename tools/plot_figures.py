@@ -18,13 +18,14 @@ import csv
 import math
 import os
 import sys
-import tempfile
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+from fcomb_tools import atomic_path  # noqa: E402
 
 PROG = "plot_figures"
 DPI = 150
@@ -407,18 +408,8 @@ FIGURES = [
 
 def save_atomic(fig, path: str) -> None:
     """Write a PNG to a temp file in the target directory, then rename it into place."""
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".png", dir=os.path.dirname(path) or ".")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format="png", dpi=DPI)
-        os.chmod(tmp, 0o666 & ~UMASK)  # mkstemp creates 0600; give the usual permissions
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    with atomic_path(path, 0o666 & ~UMASK) as tmp:
+        fig.savefig(tmp, format="png", dpi=DPI)
 
 
 def main(argv: list[str] | None = None) -> int:

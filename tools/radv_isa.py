@@ -51,6 +51,8 @@ import subprocess
 import sys
 import tempfile
 
+from fcomb_tools import BadInput, atomic_path, update_block, write_atomically
+
 PROG = "radv_isa"
 SKIP = 77
 DEFAULT_ICD = "/usr/share/vulkan/icd.d/radeon_icd.x86_64.json"
@@ -402,9 +404,7 @@ def save(path, runs=None, survey=None):
         data["surveys"] = [s for s in data["surveys"] if s["mesa"] != survey["mesa"]] + [survey]
     data["runs"].sort(key=lambda r: (r["mesa"], r["family"]))
     data["method"] = METHOD
-    tmp = target.with_name(f".{target.name}.{os.getpid()}.tmp")
-    tmp.write_text(json.dumps(data, indent=1) + "\n")
-    os.replace(tmp, target)
+    write_atomically(target, json.dumps(data, indent=1) + "\n")
 
 
 METHOD = {
@@ -591,23 +591,16 @@ def markdown(data):
 def table_mode(argv):
     if len(argv) not in (2, 3) or (len(argv) == 3 and argv[2] != "--check"):
         raise Refused("usage: radv_isa.py table JSON DOC [--check]")
-    begin, end = f"<!-- BEGIN generated:{BLOCK} -->", f"<!-- END generated:{BLOCK} -->"
     try:
         block = markdown(load(argv[0]))
-        doc = pathlib.Path(argv[1]).read_text()
+        same = update_block(argv[1], BLOCK, block, check=len(argv) == 3)
+    except BadInput as e:
+        raise Refused(str(e))
     except (OSError, ValueError, KeyError, TypeError, AttributeError, StopIteration) as e:
         raise Refused(f"{e.__class__.__name__}: {e}")
-    if begin not in doc or end not in doc:
-        raise Refused(f"{argv[1]} has no generated:{BLOCK} block")
-    head, rest = doc.split(begin, 1)
-    _, tail = rest.split(end, 1)
-    new = f"{head}{begin}\n{block}\n{end}{tail}"
-    if len(argv) == 3:
-        if new != doc:
-            print(f"{PROG}: {argv[1]}'s {BLOCK} block differs from {argv[0]} (run without --check)", file=sys.stderr)
-            return 1
-        return 0
-    pathlib.Path(argv[1]).write_text(new)
+    if not same:
+        print(f"{PROG}: {argv[1]}'s {BLOCK} block differs from {argv[0]} (run without --check)", file=sys.stderr)
+        return 1
     return 0
 
 
@@ -683,9 +676,8 @@ def plot_mode(a):
         ax.legend(loc="upper right")
         fig.tight_layout()
         path = out_dir / f"radv_isa_pareto_{run['family']}.png"
-        tmp = path.with_name(f".{path.stem}.{os.getpid()}.png")
-        fig.savefig(tmp, dpi=150)
-        os.replace(tmp, path)
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=150, format="png")
         plt.close(fig)
         written.append(str(path))
         print(f"{path}: Pareto front {', '.join(sorted(front))}")

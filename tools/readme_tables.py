@@ -27,11 +27,12 @@ Usage:
 
 Exit codes: 0 ok, 1 a check failed, 2 bad usage or bad input (one line on stderr). Only the standard library.
 """
-import json
 import math
 import os
 import re
 import sys
+
+from fcomb_tools import BadInput, load_json, write_atomically
 
 # How far a fresh run may move a number before `compare` fails. Conformance: GPU rounding on one driver is
 # deterministic, but the grid's worst case may move with the driver's code generation; 10 % relative (and 1e-9
@@ -45,18 +46,6 @@ RENDER_PSNR_TOL_DB = 0.2
 SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
-class BadInput(Exception):
-    pass
-
-
-def load_json(path):
-    try:
-        with open(path, encoding="utf-8") as f:
-            return json.load(f)
-    except OSError as e:
-        raise BadInput(f"{path}: {e.strerror}")
-    except json.JSONDecodeError as e:
-        raise BadInput(f"{path}: not JSON ({e.msg} at line {e.lineno})")
 
 
 def sci(x, digits=2):
@@ -381,10 +370,7 @@ def main(argv):
         print(f"{readme}: {len(BLOCKS)} generated blocks match {data}")
         return 0
     if new != text:
-        tmp = f"{readme}.tmp{os.getpid()}"
-        with open(tmp, "w", encoding="utf-8") as f:
-            f.write(new)
-        os.replace(tmp, readme)
+        write_atomically(readme, new)
     print(f"{readme}: {len(BLOCKS)} generated blocks written from {data}")
     return 0
 

@@ -17,7 +17,8 @@ import json
 import math
 import os
 import sys
-import tempfile
+
+from fcomb_tools import BadInput, atomic_path, breakdown_shares, load_json, write_atomically
 
 import matplotlib
 
@@ -48,32 +49,8 @@ def read_catalogue(path: str) -> None:
         raise InputError(f"{path}: not fcomb's catalogue ({e})")
 
 
-class InputError(Exception):
-    pass
-
-
-def load(path: str):
-    try:
-        with open(path, encoding="utf-8") as f:
-            return json.load(f)
-    except FileNotFoundError:
-        raise InputError(f"missing {path}")
-    except (OSError, json.JSONDecodeError) as e:
-        raise InputError(f"cannot read {path}: {e}")
-
-
-def atomic_write(path: str, write) -> None:
-    d = os.path.dirname(path) or "."
-    fd, tmp = tempfile.mkstemp(dir=d, prefix=".tmp-", suffix=os.path.splitext(path)[1])
-    os.close(fd)
-    try:
-        write(tmp)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
+InputError = BadInput  # a bad input or usage: one line, exit 2 (fcomb_tools)
+load = load_json
 
 
 def pareto_front(points):
@@ -184,7 +161,8 @@ def plot_pareto(rows, band, path):
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(loc="upper right")
     fig.tight_layout()
-    atomic_write(path, lambda p: fig.savefig(p, dpi=150))
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=150, format="png")
     plt.close(fig)
     return sorted(front)
 
@@ -205,7 +183,8 @@ def plot_scaling(points, xkey, xlabel, title, path):
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    atomic_write(path, lambda p: fig.savefig(p, dpi=150))
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=150, format="png")
     plt.close(fig)
 
 
@@ -233,17 +212,15 @@ def breakdown_sentence(bench):
     """What each fragment pass is made of, from bench.json's fragment_breakdown rows (fcomb bench, since issue 14
     item 3): the shares of pow's pass as differences of the parts' median ratios."""
     rows = {(r["scene"], r["part"]): r["ratio_to_pow"]["median"] for r in bench.get("fragment_breakdown", [])}
-    parts = ["clear", "flat", "no_specular", "pow"]
-    scenes = [s for s in ("fullscreen", "teapot") if all((s, p) in rows for p in parts)]
-    if not scenes:
+    shares = breakdown_shares(bench)
+    if not shares:
         return ("This bench.json has no fragment breakdown (an older `fcomb bench`); docs/lavapipe-costs.md, Finding 5, "
                 "takes lavapipe's passes apart.")
     out = []
-    for s in scenes:
-        r = {p: rows[(s, p)] for p in parts}
+    for s, r in shares.items():
         text = (f"in the {s} scene, clearing and storing the targets with no draws takes {r['clear']:.2f} of pow's pass, "
-                f"the draws with a constant-colour fragment add {r['flat'] - r['clear']:.2f}, the shading without the "
-                f"lobe {r['no_specular'] - r['flat']:.2f} and pow's lobe {r['pow'] - r['no_specular']:.2f}")
+                f"the draws with a constant-colour fragment add {r['geometry']:.2f}, the shading without the "
+                f"lobe {r['shading']:.2f} and pow's lobe {r['lobe']:.2f}")
         extra = [f"{label}: {rows[(s, p)]:.2f}" for p, label in (("pow_rgba16f", "pow's pass into an RGBA16F target"),
                                                                   ("pow_msaa4", "with 4x MSAA"),
                                                                   ("readback_copy", "the read-back copy after it"))
@@ -390,10 +367,8 @@ def main(argv) -> int:
                      os.path.join(args.report_dir, "scaling_render.png"))
     joined = {"device": bench.get("device"), "driver": bench.get("driver"), "cpu": cpu_label(bench), "models": rows,
               "pareto_fronts": fronts}
-    atomic_write(os.path.join(args.report_dir, "report.json"),
-                 lambda p: open(p, "w", encoding="utf-8").write(json.dumps(joined, indent=1) + "\n"))
-    atomic_write(os.path.join(args.report_dir, "README.md"),
-                 lambda p: open(p, "w", encoding="utf-8").write(markdown(rows, fronts, conform, bench, analyze)))
+    write_atomically(os.path.join(args.report_dir, "report.json"), json.dumps(joined, indent=1) + "\n")
+    write_atomically(os.path.join(args.report_dir, "README.md"), markdown(rows, fronts, conform, bench, analyze))
     print(f"{PROG}: wrote {args.report_dir}/README.md, report.json and {len(fronts)} Pareto plots")
     return 0
 
