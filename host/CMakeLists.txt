@@ -26,16 +26,18 @@ target_include_directories(fcomb_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcomb_models PUBLIC fmt::fmt $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # fcomb_analysis: error metrics over c grids and the paper-claims reproduction.
-# The committed benchmark (report/data/bench.json) is embedded, so the error budget's default costs are that file's
-# numbers, not a copy of them (analysis/report_data.hpp).
+# The committed benchmark (report/data/bench.json) and conformance run (conform.json) are embedded, so the error
+# budget's default costs and measured GPU errors are those files' numbers, not copies of them (analysis/report_data.hpp).
 set(fcomb_report_data ${CMAKE_CURRENT_BINARY_DIR}/report_data.cpp)
 add_custom_command(
   OUTPUT ${fcomb_report_data}
-  COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${fcomb_report_data}" "-DINPUTS=${PROJECT_SOURCE_DIR}/report/data/bench.json"
+  COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${fcomb_report_data}"
+          "-DINPUTS=${PROJECT_SOURCE_DIR}/report/data/bench.json$<SEMICOLON>${PROJECT_SOURCE_DIR}/report/data/conform.json"
           -DFUNCTION=fcomb::report_data -DHEADER=analysis/report_data.hpp -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
-  DEPENDS ${PROJECT_SOURCE_DIR}/report/data/bench.json ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/report/data/bench.json ${PROJECT_SOURCE_DIR}/report/data/conform.json
+          ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
           ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
-  COMMENT "embedding report/data/bench.json"
+  COMMENT "embedding report/data/bench.json and conform.json"
   VERBATIM
 )
 add_library(fcomb_analysis STATIC

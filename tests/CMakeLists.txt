@@ -19,6 +19,7 @@ add_executable(fcomb_host_tests
 target_link_libraries(fcomb_host_tests PRIVATE fcomb_analysis GTest::gtest_main)
 set_source_files_properties(stability_test.cpp pieces_test.cpp minimax_pp_test.cpp schlick_forms_test.cpp fast_pow_test.cpp lobe_forms_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_definitions(fcomb_host_tests PRIVATE FCOMB_REPORT_BENCH_JSON="${PROJECT_SOURCE_DIR}/report/data/bench.json"
+                           FCOMB_REPORT_CONFORM_JSON="${PROJECT_SOURCE_DIR}/report/data/conform.json"
                                                     FCOMB_REPORT_ANALYZE_JSON="${PROJECT_SOURCE_DIR}/report/data/analyze/analyze.json")
 gtest_discover_tests(fcomb_host_tests DISCOVERY_TIMEOUT 60)
 

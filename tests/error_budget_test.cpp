@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -10,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/error_budget.hpp"
+#include "analysis/error_metrics.hpp"
 #include "models/catalogue.hpp"
 #include "models/domain.hpp"
 
@@ -116,6 +119,57 @@ TEST(ErrorBudget, CostsComeFromABenchFile) {
     has_pow = has_pow || (c.model == Model::blinn_phong && c.cost == 1.0);
   }
   EXPECT_TRUE(has_pow);
+}
+
+// The budget charges each model its measured GPU error (issue 24 item 6): pow is not exact on the GPU (lavapipe's
+// exp2/log2 reach 1.0e-3 from c^n for n in [1000, 10000]), so a budget below that picks the fast pow (2.2e-4) where
+// pow used to qualify, and a budget below every model's error says so (within_budget false) and picks the most
+// accurate. The measured errors are the committed conformance run's, exactly.
+TEST(ErrorBudget, ChargesTheMeasuredGpuError) {
+  std::ifstream in(FCOMB_REPORT_CONFORM_JSON);
+  ASSERT_TRUE(in) << FCOMB_REPORT_CONFORM_JSON;
+  const nlohmann::json conform = nlohmann::json::parse(in);
+  double pow_top = 0.0, pow_mid = 0.0, fast_vs_formula = 0.0;
+  for (const auto& v : conform.at("variants")) {
+    if (v.at("name") == "blinn_phong") {
+      for (const auto& b : v.at("approximation_error")) {
+        if (b.at("band") == "[1000, 10000]") pow_top = b.at("max_abs").get<double>();
+        if (b.at("band") == "[32, 100)") pow_mid = b.at("max_abs").get<double>();
+      }
+    }
+    if (v.at("name") == "fast_pow") fast_vs_formula = v.at("max_abs_vs_reference").get<double>();
+  }
+  ASSERT_GT(pow_top, 0.0);
+  EXPECT_EQ(measured_gpu_error(Model::blinn_phong, 2000.0), pow_top);
+  EXPECT_EQ(measured_gpu_error(Model::blinn_phong, 10000.0), pow_top);
+  EXPECT_EQ(measured_gpu_error(Model::blinn_phong, 50.0), pow_mid);
+  EXPECT_EQ(budget_error(Model::fast_pow, 2000.0, 2.0e-4), 2.0e-4 + fast_vs_formula);
+  const auto costs = default_model_costs();
+  // Below pow's measured error and above the fast pow's: not pow (which qualified before), within budget.
+  const double between_budget = 0.5 * (pow_top + 2.3e-4);
+  const BudgetChoice between = cheapest_within_budget(between_budget, 2000.0, costs);
+  EXPECT_NE(between.model, Model::blinn_phong);
+  EXPECT_TRUE(between.within_budget);
+  EXPECT_LE(between.max_error, between_budget);
+  // Below every model's error: nothing meets it; the most accurate model is chosen and flagged.
+  const BudgetChoice none = cheapest_within_budget(1e-5, 2000.0, costs);
+  EXPECT_FALSE(none.within_budget);
+  EXPECT_NE(none.model, Model::blinn_phong);
+  for (const ModelCost& mc : costs) {
+    const double formula = mc.model == Model::blinn_phong
+                               ? 0.0
+                               : measure_error(ModelInstance(mc.model, 2000.0), epicenter_u(2000.0)).max_abs;
+    EXPECT_GE(budget_error(mc.model, 2000.0, formula), none.max_error) << to_string(mc.model);
+  }
+  std::printf("n = 2000: budget %.3g picks %s; budget 1e-5: none meets it, the most accurate is %s (%.3g)\n",
+              between_budget, std::string(to_string(between.model)).c_str(), std::string(to_string(none.model)).c_str(),
+              none.max_error);
+  // Where pow's measured error is small, pow still qualifies for a budget the fast pow misses.
+  const BudgetChoice tight = cheapest_within_budget(5e-5, 50.0, costs);
+  EXPECT_EQ(tight.model, Model::blinn_phong);
+  EXPECT_TRUE(tight.within_budget);
+  EXPECT_EQ(tight.max_error, pow_mid);
+  EXPECT_THROW(measured_gpu_error(Model::phong, 80.0), DomainError);  // not a budget model
 }
 
 }  // namespace

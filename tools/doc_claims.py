@@ -105,7 +105,28 @@ def conformance_tolerance_use(root):
                                     "lavapipe")], []
 
 
-CLAIMS = [fragment_net_runs, per_pixel_op_counts, conformance_tolerance_use]
+def budget_gpu_errors(root):
+    """README "Error budgets": pow's measured GPU error in the top band and the polynomials' largest departure from
+    their formulas, the two figures the error-budget selector charges (host/analysis/error_budget.cpp)."""
+    conform = load(root, "report/data/conform.json")
+    by = {v["name"]: v for v in conform["variants"]}
+    top = next(b["max_abs"] for b in by["blinn_phong"]["approximation_error"] if b["band"] == "[1000, 10000]")
+    poly = max(by[m]["max_abs_vs_reference"] for m in ("f_kv", "f_kub", "f_kub2", "f_comb", "f_comb_minimax", "fast_pow"))
+    failed = [] if poly <= 4.1e-7 else [f"the polynomials depart from their formulas by {poly:.3g}, above 4.1e-7"]
+    return [("README.md", f"exp2/log2 put pow {sci(top)} from cⁿ for n ∈ [1000, 10000]"),
+            ("README.md", "(≤ 4.1·10⁻⁷ for the polynomial budget models)")], failed
+
+
+SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def sci(x):
+    """1.0·10⁻³ (two significant digits, the README's style)."""
+    mantissa, exponent = f"{x:.1e}".split("e")
+    return f"{mantissa}·10{str(int(exponent)).translate(SUPERSCRIPT)}"
+
+
+CLAIMS = [fragment_net_runs, per_pixel_op_counts, conformance_tolerance_use, budget_gpu_errors]
 
 
 def flat(text):

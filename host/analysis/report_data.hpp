@@ -6,7 +6,7 @@
 
 namespace fcomb {
 
-// The bytes of report/data/<name> as committed when fcomb was built (embedded: bench.json). Throws
+// The bytes of report/data/<name> as committed when fcomb was built (embedded: bench.json, conform.json). Throws
 // std::out_of_range for a name that is not embedded.
 std::string_view report_data(std::string_view name);
 

@@ -76,14 +76,15 @@ std::string verdict(const ClaimCheck& c) {
   return "not reproduced";
 }
 
-// The budget's choice at n from the sweep's errors; pow (error 0) when nothing cheaper qualifies.
+// The budget's choice at n from the sweep's errors and the measured GPU errors (error_budget.hpp's rule); pow when
+// nothing cheaper qualifies (every budget tabled is above pow's measured GPU error).
 std::pair<Model, double> budget_choice(const std::vector<SweepRow>& rows, double budget, double n) {
   std::pair<Model, double> best{Model::blinn_phong, 1.0};
   double best_err = 0.0;
   for (const ModelCost& mc : default_model_costs()) {
     for (const SweepRow& r : rows) {
       if (r.model != mc.model || r.source != CoeffSource::exact || r.n != n || !r.metrics) continue;
-      const double err = mc.model == Model::blinn_phong ? 0.0 : r.metrics->max_abs;
+      const double err = budget_error(mc.model, n, mc.model == Model::blinn_phong ? 0.0 : r.metrics->max_abs);
       if (err <= budget && (mc.cost < best.second || (mc.cost == best.second && err < best_err))) {
         best = {mc.model, mc.cost};
         best_err = err;

@@ -52,7 +52,16 @@ ShadingPlan plan_shading(const Scene& scene, const ShadingOptions& o) {
       }
     }
     plan.model_replaced.push_back(replaced);
-    if (o.max_error) model = *parse_shading_model(to_string(cheapest_within_budget(*o.max_error, n.n, o.costs).model));
+    if (o.max_error) {
+      const BudgetChoice choice = cheapest_within_budget(*o.max_error, n.n, o.costs);
+      if (!choice.within_budget) {
+        plan.warnings.push_back(fmt::format(
+            "material '{}': no model meets --max-error {:g} at n = {:g} on the measured GPU (the most accurate, {}, "
+            "errs by {:.2g} there); using it",
+            m.name, *o.max_error, n.n, to_string(choice.model), choice.max_error));
+      }
+      model = *parse_shading_model(to_string(choice.model));
+    }
     if (gltf && (model.is_brdf() || model.reference == Model::phong)) {
       throw InputError(fmt::format(
           "material '{}': {} is not a distribution of half vectors ({}), so it cannot be the glTF material's D term: "
