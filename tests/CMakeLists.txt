@@ -194,3 +194,7 @@ add_test(NAME radv_isa_doc COMMAND ${FCOMB_PYTHON} ${PROJECT_SOURCE_DIR}/tools/r
          ${PROJECT_SOURCE_DIR}/report/data/radv_isa.json ${PROJECT_SOURCE_DIR}/docs/gpu-isa.md --check)
 # How the tool reads a dump (a small one written in the test; no driver needed).
 add_test(NAME radv_isa_parse COMMAND ${FCOMB_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/isa/radv_isa_parse_test.py)
+# The error budget per GPU target: the committed RADV counts of navi21 as --costs change what the budget picks.
+add_test(NAME radv_isa_costs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/isa/radv_costs_test.sh $<TARGET_FILE:fcomb> ${FCOMB_PYTHON}
+                                     ${PROJECT_SOURCE_DIR})
+set_tests_properties(radv_isa_costs PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS vulkan TIMEOUT 120)

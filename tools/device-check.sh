@@ -2,7 +2,8 @@
 # The GPU check in one bounded run: on the first Vulkan device that is not a CPU, list the devices, run the
 # conformance harness with the validation layers on, run the compute benchmark, and (where the full `fcomb` and the
 # set-up's Python are at hand) make the speed-against-error report from those two files. Everything lands in one
-# folder named after the device: OUT/<device-slug>/{devices.txt,devices.json,conform.json,bench.json,report/}.
+# folder named after the device: OUT/<device-slug>/{devices.txt,devices.json,conform.json,bench.json,report/}; on an
+# AMD GPU under RADV also prediction.md, the RADV/ACO prediction (tools/radv_isa.py costs) beside the measurement.
 #
 # It needs only build/fcomb-core (no image, glTF or window library: a bare machine with a Vulkan loader and a
 # driver runs it); the report step needs build/fcomb and .venv and is skipped with a note when they are missing
@@ -113,6 +114,17 @@ if [[ -x $build/fcomb && -x .venv/bin/python && -f $dir/conform.json && -f $dir/
   step report "$build/fcomb" "${report_args[@]}" >"$dir/report.txt" || status=1
 else
   echo "device-check: report not made here (needs $build/fcomb and .venv); on a set-up machine run: $report_cmd" >&2
+fi
+
+# On an AMD GPU under RADV ("... (RADV NAVI21)"), the RADV/ACO prediction of the committed counts beside this
+# measurement (docs/gpu-isa.md): a comparison, not a check, so it never fails the run.
+family=$(sed -nE 's/.*\(RADV ([A-Z0-9]+)\).*/\1/p' <<<"$name" | tr '[:upper:]' '[:lower:]')
+if [[ -n $family && -f $dir/bench.json && -f report/data/radv_isa.json ]] && command -v python3 >/dev/null; then
+  python3 tools/radv_isa.py costs report/data/radv_isa.json --family "$family" --out "$dir/predicted_costs.json" \
+    --measured "$dir/bench.json" >"$dir/prediction.md" 2>&1 ||
+    echo "device-check: no RADV prediction for $family (see $dir/prediction.md)" >&2
+elif [[ -z $family ]]; then
+  echo "device-check: not an AMD GPU under RADV: no ISA prediction to compare" >&2
 fi
 
 ((status == 0)) && echo "device-check: passed on '$name' ($dir)" >&2 || echo "device-check: FAILED on '$name' ($dir)" >&2

@@ -39,6 +39,11 @@ Usage:
       a Pareto plot per family: the lobe's predicted issue cycles per evaluation against its max abs error on the
       GPU in one n band of the conformance run (default [32, 100), the README speed table's; all: every n in
       [1, 10000]), written to DIR/radv_isa_pareto_<family>.png.
+  radv_isa.py costs JSON --family F --out COSTS_JSON [--measured BENCH_JSON]
+      the predicted costs of one family as a `fcomb bench --json`-shaped file (each kernel's lobe issue cycles / pow's,
+      as the coherent throughput run's ratio_to_pow median), so `fcomb render --max-error E --costs COSTS_JSON`
+      picks the cheapest model within E for that GPU as predicted, without a GPU (docs/gpu-isa.md); --measured prints
+      the prediction beside a benchmark of that GPU (what tools/device-check.sh does on a lent AMD GPU).
 Exit codes: 0 success, 1 a check failed, 2 bad usage or input, 77 skipped (no RADV driver or no null device here).
 """
 import argparse
@@ -51,7 +56,7 @@ import subprocess
 import sys
 import tempfile
 
-from fcomb_tools import BadInput, atomic_path, update_block, write_atomically
+from fcomb_tools import BadInput, atomic_path, load_json, update_block, write_atomically
 
 PROG = "radv_isa"
 SKIP = 77
@@ -737,6 +742,42 @@ def survey_mode(a):
     return 0
 
 
+def costs_mode(a):
+    """The predicted lobe costs of one family in the shape `fcomb bench --json` writes, for --costs."""
+    if not a.family or len(a.family) != 1 or not a.out:
+        raise Refused("costs needs one --family and --out")
+    data = load(a.target)
+    run = next((r for r in data["runs"] if r["family"] == a.family[0]), None)
+    if run is None:
+        raise Refused(f"{a.target} has no run of {a.family[0]} (it has {', '.join(r['family'] for r in data['runs'])})")
+    kernels = []
+    for pid, p in sorted(run["pipelines"].items()):
+        prefix, _, name = pid.rpartition("/")
+        ratio = p.get("lobe", {}).get("ratio_to_pow")
+        if prefix == "kernel" and name != "empty" and ratio is not None:
+            kernels.append({"name": name, "ratio_to_pow": {"median": ratio, "p25": ratio, "p75": ratio, "count": 1}})
+    costs = {"device": f"{run['device']} (predicted: RADV/ACO issue cycles, no GPU)", "driver": run["mesa"],
+             "predicted_from": "tools/radv_isa.py costs: each kernel's lobe issue cycles / pow's (docs/gpu-isa.md)",
+             "throughput": [{"distribution": "coherent", "shininess": 80, "kernels": kernels}]}
+    write_atomically(a.out, json.dumps(costs, indent=1) + "\n")
+    print(f"{a.out}: {len(kernels)} predicted kernel costs for {run['family']} ({run['mesa']})")
+    if a.measured:
+        # Prediction against measurement (tools/device-check.sh on a lent AMD GPU): the kernels both have.
+        bench = load_json(a.measured)
+        measured = {k["name"]: k["ratio_to_pow"]["median"] for t in bench.get("throughput", [])
+                    if t.get("distribution") == "coherent" for k in t.get("kernels", [])}
+        both = [k for k in kernels if k["name"] in measured and k["name"] != "blinn_phong"]
+        if not both:
+            raise Refused(f"{a.measured} has no coherent throughput kernels in common with the prediction")
+        print(f"| kernel | predicted / pow ({run['family']}) | measured / pow ({bench.get('device')}) | "
+              "measured / predicted |")
+        print("|---|---|---|---|")
+        for k in both:
+            p, m = k["ratio_to_pow"]["median"], measured[k["name"]]
+            print(f"| {k['name']} | {p:.2f} | {m:.2f} | {m / p:.2f} |" if p else f"| {k['name']} | 0 | {m:.2f} | - |")
+    return 0
+
+
 def main():
     argv = sys.argv[1:]
     try:
@@ -751,8 +792,8 @@ def main():
                 raise Refused(f"{argv[1]}: {e}")
             return report_moves(runs, argv[2])
         ap = argparse.ArgumentParser(prog="radv_isa.py", description=__doc__.splitlines()[0])
-        ap.add_argument("mode", choices=["run", "survey", "plot"])
-        ap.add_argument("target", help="run, survey: the fcomb or fcomb-core binary; plot: the radv_isa JSON")
+        ap.add_argument("mode", choices=["run", "survey", "plot", "costs"])
+        ap.add_argument("target", help="run, survey: the fcomb or fcomb-core binary; plot, costs: the radv_isa JSON")
         ap.add_argument("--family", action="append", help="RADV_FORCE_FAMILY value (repeatable)")
         ap.add_argument("--json", help="run, survey: write the results into this file")
         ap.add_argument("--against", help="run: committed results to compare the counts with")
@@ -760,7 +801,8 @@ def main():
         ap.add_argument("--iterations", type=int, default=64, help="run: the kernels' ITERATIONS (default 64)")
         ap.add_argument("--icd", default=DEFAULT_ICD, help=f"the RADV ICD manifest (default {DEFAULT_ICD})")
         ap.add_argument("--conform", help="plot: the conformance JSON (report/data/conform.json)")
-        ap.add_argument("--out", help="plot: the folder for the plots")
+        ap.add_argument("--out", help="plot: the folder for the plots; costs: the costs file")
+        ap.add_argument("--measured", help="costs: a `fcomb bench --json` file of that GPU, printed beside the prediction")
         ap.add_argument("--band", default="[32, 100)",
                         help="plot: the conformance n band whose error is plotted, or all (default [32, 100), the "
                              "README speed table's)")
@@ -774,6 +816,13 @@ def main():
             a.json_path = a.target
             try:
                 return plot_mode(a)
+            except (OSError, ValueError, KeyError, TypeError) as e:
+                raise Refused(f"{e.__class__.__name__}: {e}")
+        if a.mode == "costs":
+            try:
+                return costs_mode(a)
+            except BadInput as e:
+                raise Refused(str(e))
             except (OSError, ValueError, KeyError, TypeError) as e:
                 raise Refused(f"{e.__class__.__name__}: {e}")
         a.fcomb = a.target
