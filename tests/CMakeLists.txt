@@ -106,7 +106,8 @@ set_tests_properties(khronos_gallery PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV
                      TIMEOUT 600)
 
 # The command line: exit codes, one-line errors, well-formed JSON, no half-written files.
-add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:fcomb>)
+add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract_test.sh $<TARGET_FILE:fcomb>
+                                   $<TARGET_FILE:fcomb-core>)
 
 add_subdirectory(vk)
 add_subdirectory(conform)

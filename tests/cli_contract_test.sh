@@ -3,6 +3,7 @@
 # message; JSON outputs parse; outputs appear whole or not at all.
 set -u
 fcomb=$1
+fcomb_core=${2:-}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 failures=0
@@ -77,6 +78,30 @@ expect 2 "unwritable json" -- coeffs --n 80 --json /proc/fcomb/c.json
 expect 2 "analyze bad n-max" -- analyze --n-max 5 --out "$tmp/a"
 [ ! -e "$tmp/a" ] || { echo "FAIL: a rejected analyze wrote output"; failures=$((failures + 1)); }
 expect 0 "help" -- --help
+# Empty values are not numbers (CLI11 alone reads "" as 0), in every numeric option.
+expect 2 "n empty" -- coeffs --n ""
+expect 2 "analyze n-max empty" -- analyze --n-max "" --out "$tmp/a"
+expect 2 "exposure empty" -- render "$tmp/none.gltf" --out "$tmp/none.png" --exposure ""
+grep -q -- "--exposure" "$tmp/err" || { echo "FAIL: --exposure '' is not the error:"; cat "$tmp/err"; failures=$((failures + 1)); }
+expect 2 "bench invocations empty" -- bench --invocations ""
+# The version: the package's (CMakeLists.txt project()), the commit and the default device's driver.
+for exe in "$fcomb" $fcomb_core; do
+  name=$(basename "$exe")
+  "$exe" --version >"$tmp/out" 2>"$tmp/err" || { echo "FAIL: $name --version exits $?"; failures=$((failures + 1)); }
+  grep -qE "^$name 0\.1\.0 \(commit ([0-9a-f]+|unknown)\)$" "$tmp/out" ||
+    { echo "FAIL: $name --version says:"; cat "$tmp/out"; failures=$((failures + 1)); }
+  "$exe" version --json >"$tmp/v.json" 2>"$tmp/err" || { echo "FAIL: $name version --json exits $?"; failures=$((failures + 1)); }
+  python3 - "$tmp/v.json" "$name" <<'PY2' || failures=$((failures + 1))
+import json, sys
+v = json.load(open(sys.argv[1]))
+ok = (v["version"] == "0.1.0" and v["executable"] == sys.argv[2] and v["commit"]
+      and "driver" in v and (v["driver"] is None or v["driver"]["driver_info"] is not None))
+if not ok:
+    print("FAIL: version --json:", v)
+sys.exit(0 if ok else 1)
+PY2
+done
+expect 0 "version" -- version
 
 # No temporary files left behind by successful writes.
 if find "$tmp" -name '.fcomb-*' | grep -q .; then echo "FAIL: temporary files left"; failures=$((failures + 1)); fi

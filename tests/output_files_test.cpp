@@ -4,7 +4,10 @@
 
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <thread>
@@ -188,6 +191,56 @@ TEST_F(StagedOutputsTest, AShortWriteIsAnErrorAndKeepsTheOldFile) {
   EXPECT_EQ(read(dir / "big.bin"), "old");
   EXPECT_FALSE(fs::exists(dir / "direct.bin"));
   EXPECT_EQ(entries(dir), 1u);
+}
+
+// SIGINT in the middle of a run (a child of this test, so the test goes on): the temporaries, the folders the
+// run created, a scratch folder with files in nested folders and a child the run waits for all go; the process
+// ends by the signal.
+TEST_F(StagedOutputsTest, SigintRemovesTemporariesCreatedFoldersScratchFoldersAndChildren) {
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t run = ::fork();
+  ASSERT_GE(run, 0);
+  if (run == 0) {
+    ::close(ready[0]);
+    io::install_process_guards();
+    io::StagedOutputs out;
+    out.write(dir / "new" / "deeper" / "a.png", "image");
+    out.write(dir / "b.json", "json");
+    const io::ScratchFolder scratch("fcomb-test");
+    fs::create_directories(scratch.path() / "data" / "analyze");
+    std::ofstream(scratch.path() / "data" / "analyze" / "x.csv") << "1,2";
+    std::ofstream(scratch.path() / "top.log") << "log";
+    const pid_t sleeper = ::fork();
+    if (sleeper == 0) {
+      ::execl("/bin/sleep", "sleep", "30", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    io::register_child(sleeper);
+    const std::string report = scratch.path().string() + "\n" + std::to_string(sleeper) + "\n";
+    (void)!::write(ready[1], report.data(), report.size());
+    for (;;) ::pause();
+  }
+  ::close(ready[1]);
+  std::string report;
+  char buf[512];
+  for (ssize_t r; (r = ::read(ready[0], buf, sizeof buf)) > 0;) {
+    report.append(buf, static_cast<std::size_t>(r));
+    if (std::count(report.begin(), report.end(), '\n') == 2) break;
+  }
+  ::close(ready[0]);
+  ASSERT_EQ(std::count(report.begin(), report.end(), '\n'), 2) << report;
+  const fs::path scratch = report.substr(0, report.find('\n'));
+  const pid_t sleeper = std::stoi(report.substr(report.find('\n') + 1));
+  EXPECT_TRUE(fs::exists(scratch / "data" / "analyze" / "x.csv"));
+  ASSERT_EQ(::kill(run, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(run, &status, 0), run);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
+  EXPECT_FALSE(fs::exists(scratch));
+  EXPECT_FALSE(fs::exists(dir / "new"));
+  EXPECT_EQ(entries(dir), 0u);       // no temporaries
+  EXPECT_NE(::kill(sleeper, 0), 0);  // ended (and reaped by the run)
 }
 
 }  // namespace

@@ -25,6 +25,26 @@ target_link_libraries(fcomb_cli_core PUBLIC fcomb_analysis fcomb_conform fcomb_b
 # bench's default --assets (the fragment scenes) is the source tree's assets/.
 target_compile_definitions(fcomb_cli_core PRIVATE FCOMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# `fcomb --version` / `fcomb version`: the project's version and the commit configured from ("unknown" outside a
+# git checkout). A new commit re-runs the configure step (the checkout's logs/HEAD), so the commit stays current.
+set(FCOMB_COMMIT unknown)
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE fcomb_git_commit RESULT_VARIABLE fcomb_git_rc OUTPUT_STRIP_TRAILING_WHITESPACE
+                  ERROR_QUIET)
+  if(fcomb_git_rc EQUAL 0 AND fcomb_git_commit)
+    set(FCOMB_COMMIT ${fcomb_git_commit})
+    execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --absolute-git-dir WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    OUTPUT_VARIABLE fcomb_git_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(EXISTS "${fcomb_git_dir}/logs/HEAD")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${fcomb_git_dir}/logs/HEAD")
+    endif()
+  endif()
+endif()
+set_source_files_properties(app.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "FCOMB_VERSION=\"${PROJECT_VERSION}\";FCOMB_COMMIT=\"${FCOMB_COMMIT}\"")
+
 # fcomb: every subcommand.
 add_executable(fcomb
   main.cpp

@@ -1,6 +1,7 @@
 // `fcomb bench`: every model's cost on the device (compute throughput, op counts, host coefficient cost, scaling).
 // The plan and the measurements are bench/plan; this parses the options and prints each section's table.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "bench/bench_report.hpp"
@@ -53,6 +54,16 @@ int run(const BenchCliOptions& o) {
   options.fragment = !o.no_fragment;
   options.assets = o.assets;
   const bench::BenchPlan plan = bench::make_plan(options);
+  // The --json is staged now: an unwritable one fails before the work, not after it (io::StagedOutputs).
+  io::StagedOutputs outputs;
+  if (options.fragment) {  // the fragment scenes (and the buffers they name) are inputs: no output may be one
+    std::error_code ec;
+    for (auto it = std::filesystem::directory_iterator(o.assets, ec);
+         !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+      if (it->is_regular_file(ec)) outputs.protect_input(it->path());
+    }
+  }
+  if (!o.json_path.empty()) outputs.stage(o.json_path);
   VulkanSession session = open_session(o.device, o.validation);
   const vk::Device& device = *session.device;
 
@@ -99,7 +110,8 @@ int run(const BenchCliOptions& o) {
   session.device->wait_idle();
   auto j = bench::to_json(report);
   j["validation_messages"] = session.validation_messages();
-  if (!o.json_path.empty()) io::write_file_atomically(o.json_path, j.dump(2) + "\n");
+  if (!o.json_path.empty()) outputs.write(o.json_path, j.dump(2) + "\n");
+  outputs.commit();
   return o.validation && session.validation_messages() > 0 ? kExitCheckFailed : kExitOk;
 }
 

@@ -93,6 +93,9 @@ int run(const CoeffsOptions& o) {
     if (!has_coefficients(*m)) throw DomainError("model " + name + " has no host coefficients (only n)");
     models.push_back(*m);
   }
+  // The --json is staged now: an unwritable one fails before the work, not after it (io::StagedOutputs).
+  io::StagedOutputs outputs;
+  if (!o.json_path.empty()) outputs.stage(o.json_path);
   nlohmann::json out = {{"n", o.n}, {"source", to_string(*source)}, {"models", nlohmann::json::object()}};
   for (Model m : models) {
     const ModelInstance inst(m, o.n, *source, connect);
@@ -121,7 +124,8 @@ int run(const CoeffsOptions& o) {
     }
     out["models"][std::string(to_string(m))] = j;
   }
-  if (!o.json_path.empty()) io::write_file_atomically(o.json_path, out.dump(2) + "\n");
+  if (!o.json_path.empty()) outputs.write(o.json_path, out.dump(2) + "\n");
+  outputs.commit();
   return kExitOk;
 }
 

@@ -71,6 +71,14 @@ int run(const CompareCliOptions& o) {
   options.shading.shading = shading_mode(c);
   apply_per_pixel_rule(c, options.shading);
   std::vector<render::CompareRun> runs = render::plan_comparison(scene, options);
+  // The images, heatmaps, contact sheet and table too: a name that is one of the scene's files, a folder or a
+  // device fails here, before the renders.
+  for (const render::CompareRun& r : runs) {
+    outputs.stage(dir / r.image_file);
+    if (!r.heatmap_file.empty()) outputs.stage(dir / r.heatmap_file);
+  }
+  outputs.stage(dir / render::contact_sheet_file(scene));
+  outputs.stage(dir / (metrics_file + ".md"));
   if (c.verbose) {
     for (const auto& r : runs) std::fputs(render::describe_plan(scene, r.plan).c_str(), stderr);
   }

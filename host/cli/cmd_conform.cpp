@@ -41,6 +41,9 @@ int run(const ConformCliOptions& o) {
   if (o.cosines < 2 || o.shininess < 2 || o.cosines > (std::size_t{1} << 26) / o.shininess) {
     throw DomainError("--cosines and --shininess must be >= 2 with at most 2^26 pairs");
   }
+  // The --json is staged now: an unwritable one fails before the work, not after it (io::StagedOutputs).
+  io::StagedOutputs outputs;
+  if (!o.json_path.empty()) outputs.stage(o.json_path);
   VulkanSession session = open_session(o.device, o.validation);
   std::fprintf(stderr, "fcomb conform: running on %s\n", session.device->info().name.c_str());
   const conform::ConformReport report = conform::run_conformance(*session.device, opt);
@@ -56,7 +59,8 @@ int run(const ConformCliOptions& o) {
   j["validation"] = o.validation;
   j["validation_messages"] = messages;
   j["loader_notices"] = session.loader_notices();
-  if (!o.json_path.empty()) io::write_file_atomically(o.json_path, j.dump(2) + "\n");
+  if (!o.json_path.empty()) outputs.write(o.json_path, j.dump(2) + "\n");
+  outputs.commit();
   const bool ok = report.passed() && messages == 0;
   std::printf("\nconformance: %s\n", ok ? "PASS" : "FAIL");
   return ok ? kExitOk : kExitCheckFailed;

@@ -16,6 +16,9 @@ namespace fcomb::cli {
 namespace {
 
 int run(const std::string& json_path) {
+  // The --json is staged now: an unwritable one fails before the work, not after it (io::StagedOutputs).
+  io::StagedOutputs outputs;
+  if (!json_path.empty()) outputs.stage(json_path);
   std::vector<vk::PhysicalDeviceInfo> devices;
   const std::unique_ptr<vk::Instance> instance = open_instance(vk::InstanceOptions{});
   try {
@@ -35,7 +38,8 @@ int run(const std::string& json_path) {
                  {"api_version", vk::version_string(d.api_version)},
                  {"conformant", d.conformant()}});
   }
-  if (!json_path.empty()) io::write_file_atomically(json_path, j.dump(2) + "\n");
+  if (!json_path.empty()) outputs.write(json_path, j.dump(2) + "\n");
+  outputs.commit();
   return kExitOk;
 }
 

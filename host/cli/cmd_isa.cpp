@@ -68,6 +68,9 @@ int run(const IsaCliOptions& o) {
   options.with_fragments = !o.no_fragments;
   options.with_fp16 = !o.no_fp16;
   const std::vector<isa::PipelineEntry> entries = isa::plan(options);
+  // The --json is staged now: an unwritable one fails before the work, not after it (io::StagedOutputs).
+  io::StagedOutputs outputs;
+  if (!o.json_path.empty()) outputs.stage(o.json_path);
 
   VulkanSession session = open_session(o.device, o.validation);
   const NullHardwareGuard guard{session};
@@ -113,8 +116,9 @@ int run(const IsaCliOptions& o) {
     const nlohmann::json j = {{"device", device.info().name},    {"driver_info", device.info().driver_info},
                               {"iterations", o.iterations},      {"validation", o.validation},
                               {"validation_messages", messages}, {"pipelines", pipelines}};
-    io::write_file_atomically(o.json_path, j.dump(2) + "\n");
+    outputs.write(o.json_path, j.dump(2) + "\n");
   }
+  outputs.commit();
   return messages == 0 ? kExitOk : kExitCheckFailed;
 }
 

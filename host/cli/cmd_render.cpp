@@ -46,6 +46,7 @@ int run(const RenderCliOptions& o) {
   // The image and the --json appear together or not at all; staged now, an unwritable one fails before the work.
   io::StagedOutputs outputs;
   outputs.protect_input(c.scene);
+  if (!o.costs.empty()) outputs.protect_input(o.costs);  // read after the render's set-up: no output may be it
   outputs.stage(o.out);
   if (!c.json_path.empty()) outputs.stage(c.json_path);
 

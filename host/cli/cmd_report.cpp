@@ -5,6 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -43,9 +46,22 @@ struct ReportOptions {
 int run_child(const std::vector<std::string>& args, const fs::path& log) {
   std::fprintf(stderr, "fcomb report: running %s\n", args.size() > 1 ? args[1].c_str() : args[0].c_str());
   std::fflush(nullptr);
+  // SIGINT / SIGTERM are held until the child is registered, so the clean-up always ends it before it removes
+  // the scratch folder the child writes into.
+  sigset_t block, old;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigaddset(&block, SIGTERM);
+  sigprocmask(SIG_BLOCK, &block, &old);
   const pid_t pid = fork();
-  if (pid < 0) throw io::OutputError("fork failed");
+  if (pid < 0) {
+    sigprocmask(SIG_SETMASK, &old, nullptr);
+    throw io::OutputError("fork failed");
+  }
   if (pid == 0) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    sigprocmask(SIG_SETMASK, &old, nullptr);
     std::FILE* f = std::freopen(log.c_str(), "w", stdout);
     if (!f) _exit(kExitBadInput);
     std::vector<char*> argv;
@@ -54,31 +70,16 @@ int run_child(const std::vector<std::string>& args, const fs::path& log) {
     execv(argv[0], argv.data());
     _exit(127);
   }
+  io::register_child(pid);
+  sigprocmask(SIG_SETMASK, &old, nullptr);
   int status = 0;
-  if (waitpid(pid, &status, 0) < 0) throw io::OutputError("waitpid failed");
+  pid_t waited;
+  while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
+  }
+  io::unregister_child(pid);
+  if (waited < 0) throw io::OutputError("waitpid failed");
   return WIFEXITED(status) ? WEXITSTATUS(status) : kExitCheckFailed;
 }
-
-// The run's own scratch folder (the children and tools/report.py write there; nothing of it is a result until
-// io::StagedOutputs commits its files into --out), removed when the run ends, however it ends.
-class WorkFolder {
- public:
-  WorkFolder() {
-    std::string pattern = (fs::temp_directory_path() / "fcomb-report-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw io::OutputError("cannot create a scratch folder in " + pattern);
-    path_ = pattern;
-  }
-  WorkFolder(const WorkFolder&) = delete;
-  WorkFolder& operator=(const WorkFolder&) = delete;
-  ~WorkFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 void copy_into(const fs::path& from, const fs::path& to) {
   std::error_code ec;
@@ -128,7 +129,9 @@ int run(const ReportOptions& o) {
   io::StagedOutputs outputs;
   outputs.stage(out / "README.md");
   outputs.stage(out / "report.json");
-  const WorkFolder work;
+  // The run's own scratch folder: the children and tools/report.py write there; nothing of it is a result until
+  // io::StagedOutputs commits its files into --out. Removed when the run ends, however it ends (a signal too).
+  const io::ScratchFolder work("fcomb-report");
   const fs::path data = work.path() / "data";
   std::error_code ec;
   fs::create_directories(data, ec);

@@ -41,6 +41,8 @@ std::string n_label(const ShadingPlan& plan) {
   return out;
 }
 
+std::string contact_sheet_file(const Scene& scene) { return fmt::format("{}_contact_sheet.png", scene.name); }
+
 std::vector<CompareRun> plan_comparison(const Scene& scene, const CompareOptions& options) {
   std::vector<ShadingModel> models;
   for (const auto& m : options.models) {
@@ -57,6 +59,9 @@ std::vector<CompareRun> plan_comparison(const Scene& scene, const CompareOptions
     shading.force_model = true;
     shading.fallback_to_exact = true;  // f_kub has no paper_fit: compare it with its exact coefficients
     runs.push_back({m, plan_shading(scene, shading), {}, {}, {}, {}, {}, {}, {}});
+    // The file names are known now, so the command can stage (and check) them before the renders.
+    runs.back().image_file = fmt::format("{}_{}.png", scene.name, m.name);
+    if (runs.size() > 1) runs.back().heatmap_file = fmt::format("{}_{}_diff.png", scene.name, m.name);
   }
   return runs;
 }
@@ -99,19 +104,17 @@ CompareReport run_comparison(const vk::Device& device, VkSampleCountFlagBits sam
 
   std::vector<SheetColumn> columns;
   for (CompareRun& r : report.runs) {
-    r.image_file = fmt::format("{}_{}.png", scene.name, r.model.name);
     SheetColumn col{fmt::format("{} {}", r.model.name, n_label(r.plan)), r.display.image, std::nullopt, ""};
     if (!(r.model == reference.model)) {
       const auto diff = max_channel_difference(r.image, ref);
       r.heatmap =
           heatmap(diff, r.image.width, r.image.height, scale, "|" + r.model.name + " - blinn_phong| max channel");
-      r.heatmap_file = fmt::format("{}_{}_diff.png", scene.name, r.model.name);
       col.heatmap = r.heatmap;
       col.heatmap_label = fmt::format("max {} psnr {}", short_number(r.metrics.max_abs), psnr_text(r.metrics.psnr_db));
     }
     columns.push_back(std::move(col));
   }
-  report.contact_sheet_file = fmt::format("{}_contact_sheet.png", scene.name);
+  report.contact_sheet_file = contact_sheet_file(scene);
   report.contact_sheet = contact_sheet(columns, fmt::format("{}: specular models vs exact blinn_phong, heatmap "
                                                             "scale 0..{}",
                                                             scene.name, short_number(scale)));

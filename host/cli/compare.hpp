@@ -47,7 +47,11 @@ struct CompareRun {
   std::string heatmap_file;          // "<scene>_<model>_diff.png"; empty for the reference
 };
 
-// One plan per model, reference first. Throws InputError / fcomb::DomainError as plan_shading does.
+// The contact sheet's file name, "<scene>_contact_sheet.png".
+std::string contact_sheet_file(const Scene& scene);
+
+// One plan per model, reference first, with its image_file and (but the reference) heatmap_file. Throws InputError /
+// fcomb::DomainError as plan_shading does.
 std::vector<CompareRun> plan_comparison(const Scene& scene, const CompareOptions& options);
 
 struct NonFiniteRender {

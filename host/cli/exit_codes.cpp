@@ -76,10 +76,12 @@ int run_guarded(const std::function<int()>& body) {
     rc = exit_code_for(std::current_exception());
   }
   // Results printed to stdout (coeffs, the tables) are outputs too: a full disk or closed pipe must not pass.
+  // A run that already failed has said why in its one line; a lost stdout does not add a second.
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
     const int err = errno;
+    if (rc != kExitOk) return rc;
     std::fprintf(stderr, "fcomb: error: cannot write to standard output: %s\n", std::strerror(err));
-    return rc == kExitOk ? kExitBadInput : rc;
+    return kExitBadInput;
   }
   return rc;
 }

@@ -2,12 +2,15 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
@@ -22,46 +25,126 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The temporaries of every live StagedOutputs, for the signal handler: fixed slots of heap-owned C strings,
-// so the handler only loads pointers and calls unlink (both async-signal-safe).
+// What a signal must take away, for the handler: fixed slots of heap-owned C strings (and child pids), so the
+// handler only loads them and makes async-signal-safe calls (kill, waitpid, nanosleep, unlink, rmdir, openat,
+// getdents64, close).
 constexpr std::size_t kSlots = 1024;
-std::array<std::atomic<char*>, kSlots> g_temporaries{};
+using Slots = std::array<std::atomic<char*>, kSlots>;
+Slots g_temporaries{};  // files: unlinked
+Slots g_folders{};      // folders a run created: removed when empty
+Slots g_trees{};        // scratch folders: removed with everything in them
+std::array<std::atomic<pid_t>, 64> g_children{};
 
-void remove_temporaries_and_reraise(int sig) {
+// Removes `name` (relative to dirfd) and, when it is a folder, everything in it; async-signal-safe.
+void remove_tree_at(int dirfd, const char* name, int depth) {
+  if (::unlinkat(dirfd, name, 0) == 0 || errno == ENOENT) return;
+  const int fd = ::openat(dirfd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return;
+  struct Entry {  // struct linux_dirent64
+    std::uint64_t ino;
+    std::int64_t off;
+    unsigned short reclen;
+    unsigned char type;
+    char name[1];
+  };
+  // Entries removed while listing may hide others: list again until a pass finds nothing to remove.
+  for (int pass = 0; pass < 8 && depth < 64; ++pass) {
+    bool removed = false;
+    ::lseek(fd, 0, SEEK_SET);
+    alignas(8) char buf[4096];
+    for (;;) {
+      const long n = ::syscall(SYS_getdents64, fd, buf, sizeof buf);
+      if (n <= 0) break;
+      for (long at = 0; at < n;) {
+        const auto* e = reinterpret_cast<const Entry*>(buf + at);
+        at += e->reclen;
+        const char* en = e->name;
+        if (en[0] == '.' && (en[1] == 0 || (en[1] == '.' && en[2] == 0))) continue;
+        remove_tree_at(fd, en, depth + 1);
+        removed = true;
+      }
+    }
+    if (!removed) break;
+  }
+  ::close(fd);
+  ::unlinkat(dirfd, name, AT_REMOVEDIR);
+}
+
+// Ends the children the run waits for (they clean up after themselves on SIGTERM), at most ~5 s, then kills them.
+void end_children() {
+  for (auto& slot : g_children) {
+    const pid_t pid = slot.load();
+    if (pid <= 0) continue;
+    ::kill(pid, SIGTERM);
+    bool gone = false;
+    for (int i = 0; i < 500 && !gone; ++i) {
+      gone = ::waitpid(pid, nullptr, WNOHANG) != 0;
+      if (!gone) {
+        const timespec ten_ms{0, 10'000'000};
+        ::nanosleep(&ten_ms, nullptr);
+      }
+    }
+    if (!gone) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+    }
+  }
+}
+
+void clean_up_and_reraise(int sig) {
+  end_children();
   for (auto& slot : g_temporaries) {
     if (char* p = slot.load()) ::unlink(p);
   }
+  for (auto& slot : g_trees) {
+    if (char* p = slot.load()) remove_tree_at(AT_FDCWD, p, 0);
+  }
+  // The folders in any order: one that still holds a folder of the run goes in a later pass.
+  for (int pass = 0; pass < 16; ++pass) {
+    bool progress = false;
+    for (auto& slot : g_folders) {
+      char* p = slot.load();
+      if (p && ::rmdir(p) == 0) {
+        slot.store(nullptr);
+        progress = true;
+      }
+    }
+    if (!progress) break;
+  }
   std::signal(sig, SIG_DFL);
-  std::raise(sig);
+  std::raise(sig);  // delivered when the handler returns: the process ends by the signal
 }
 
 void install_signal_cleanup() {
   static std::once_flag once;
   std::call_once(once, [] {
     struct sigaction sa {};
-    sa.sa_handler = remove_temporaries_and_reraise;
+    sa.sa_handler = clean_up_and_reraise;
     sigemptyset(&sa.sa_mask);
+    sigaddset(&sa.sa_mask, SIGINT);
+    sigaddset(&sa.sa_mask, SIGTERM);
     for (int sig : {SIGINT, SIGTERM}) {
       struct sigaction old {};
-      // A handler someone else installed stays theirs; only the default disposition is replaced.
+      // A handler someone else installed stays theirs, and an ignored signal stays ignored (nohup, a shell's
+      // background job); only the default disposition is replaced.
       if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_DFL) sigaction(sig, &sa, nullptr);
     }
   });
 }
 
-void register_temporary(const fs::path& p) {
+void put(Slots& slots, const fs::path& p) {
   install_signal_cleanup();
   char* copy = ::strdup(p.c_str());
   if (!copy) throw std::bad_alloc();
-  for (auto& slot : g_temporaries) {
+  for (auto& slot : slots) {
     char* expected = nullptr;
     if (slot.compare_exchange_strong(expected, copy)) return;
   }
-  std::free(copy);  // all slots taken: still removed by the destructor, only not on a signal
+  std::free(copy);  // all slots taken: still removed on a normal exit, only not on a signal
 }
 
-void unregister_temporary(const fs::path& p) noexcept {
-  for (auto& slot : g_temporaries) {
+void take(Slots& slots, const fs::path& p) noexcept {
+  for (auto& slot : slots) {
     char* cur = slot.load();
     if (cur && p == cur && slot.compare_exchange_strong(cur, nullptr)) {
       std::free(cur);
@@ -69,6 +152,9 @@ void unregister_temporary(const fs::path& p) noexcept {
     }
   }
 }
+
+void register_temporary(const fs::path& p) { put(g_temporaries, p); }
+void unregister_temporary(const fs::path& p) noexcept { take(g_temporaries, p); }
 
 std::string errno_text(int e) { return std::error_code(e, std::generic_category()).message(); }
 
@@ -242,7 +328,10 @@ fs::path StagedOutputs::stage(const fs::path& target) {
     }
     fs::create_directories(parent, ec);
     if (ec) throw OutputError(fmt::format("cannot create folder {}: {}", parent.string(), ec.message()));
-    created_folders_.insert(created_folders_.end(), missing.rbegin(), missing.rend());
+    for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+      put(g_folders, *it);
+      created_folders_.push_back(*it);
+    }
     temp = temporary_beside(r.real);
   }
   register_temporary(temp);
@@ -311,6 +400,7 @@ void StagedOutputs::commit() {
   }
   drop_backups();
   committed_ = true;
+  for (const fs::path& f : created_folders_) take(g_folders, f);  // they hold the results now
   // The streams and FIFOs last, once every file is in place: they cannot be taken back.
   for (const Output& o : files_) {
     if (!o.direct) continue;
@@ -330,7 +420,50 @@ void StagedOutputs::roll_back() noexcept {
   }
   // Innermost first; a folder something else has written into meanwhile is not empty and stays.
   std::error_code ec;
-  for (auto it = created_folders_.rbegin(); it != created_folders_.rend(); ++it) fs::remove(*it, ec);
+  for (auto it = created_folders_.rbegin(); it != created_folders_.rend(); ++it) {
+    fs::remove(*it, ec);
+    take(g_folders, *it);
+  }
+}
+
+void install_process_guards() {
+  // A file size limit (ulimit -f) sends SIGXFSZ, whose default ends the process with no message and leaves the
+  // temporaries; ignored, the write fails with EFBIG and is reported and cleaned up like any other write error.
+  std::signal(SIGXFSZ, SIG_IGN);
+  install_signal_cleanup();
+}
+
+ScratchFolder::ScratchFolder(std::string_view prefix) {
+  std::error_code ec;
+  const fs::path base = fs::temp_directory_path(ec);
+  if (ec) throw OutputError(fmt::format("no temporary folder: {}", ec.message()));
+  std::string pattern = (base / fmt::format("{}-XXXXXX", prefix)).string();
+  if (!::mkdtemp(pattern.data())) {
+    throw OutputError(fmt::format("cannot create a scratch folder in {}: {}", base.string(), errno_text(errno)));
+  }
+  path_ = pattern;
+  put(g_trees, path_);
+}
+
+ScratchFolder::~ScratchFolder() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+  take(g_trees, path_);
+}
+
+void register_child(pid_t pid) {
+  install_signal_cleanup();
+  for (auto& slot : g_children) {
+    pid_t expected = 0;
+    if (slot.compare_exchange_strong(expected, pid)) return;
+  }
+}
+
+void unregister_child(pid_t pid) noexcept {
+  for (auto& slot : g_children) {
+    pid_t expected = pid;
+    if (slot.compare_exchange_strong(expected, 0)) return;
+  }
 }
 
 void write_file_atomically(const fs::path& path, std::string_view text) {

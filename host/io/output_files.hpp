@@ -2,6 +2,8 @@
 // one, and never some of a run's files without the others.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <string_view>
 #include <vector>
@@ -30,8 +32,9 @@ class OutputError : public InputFailure {
 // commit() first re-checks every target, then keeps a hard link to each existing target, renames every temporary
 // into place and drops the links; if a rename fails, the targets already replaced get their old contents back
 // (or are removed if they did not exist), so the set is all old or all new. Destroyed without commit(), it removes
-// its temporaries and the folders it created. SIGINT and SIGTERM remove the temporaries of every live
-// StagedOutputs before the process ends by the signal.
+// its temporaries and the folders it created. SIGINT and SIGTERM do the same for every live StagedOutputs (and
+// remove every ScratchFolder, after ending the registered children) before the process ends by the signal, which
+// a shell reports as exit 130 (SIGINT) or 143 (SIGTERM).
 class StagedOutputs {
  public:
   StagedOutputs() = default;
@@ -65,6 +68,30 @@ class StagedOutputs {
   std::vector<std::filesystem::path> created_folders_;  // outermost first
   bool committed_ = false;
 };
+
+// Called first thing by the executables: SIGXFSZ ignored (a file size limit then fails the write with EFBIG, an
+// OutputError like any other, and the temporaries go), and the SIGINT / SIGTERM clean-up above installed where
+// the signal has its default disposition (an ignored or caught one is left as it is).
+void install_process_guards();
+
+// A fresh folder under the temporary folder (`<prefix>-XXXXXX`) for a run's scratch work, removed with all it
+// holds when destroyed, and by SIGINT / SIGTERM.
+class ScratchFolder {
+ public:
+  explicit ScratchFolder(std::string_view prefix);
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  ~ScratchFolder();
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// A child process the run waits for: SIGINT / SIGTERM send it SIGTERM and wait for it (at most about 5 s, then
+// SIGKILL) before removing the scratch folders it may be writing into.
+void register_child(pid_t pid);
+void unregister_child(pid_t pid) noexcept;
 
 // One file on its own: a StagedOutputs of one.
 void write_file_atomically(const std::filesystem::path& path, std::string_view text);
