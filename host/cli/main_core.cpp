@@ -1,6 +1,6 @@
 // fcomb-core: the subcommands that need nothing but a Vulkan loader and driver (devices, coeffs, conform, the
-// compute benchmark and the compile-only isa), linked without OpenImageIO, tinygltf or GLFW so it runs on a bare GPU
-// machine (tools/device-check.sh). Its bench has no fragment section: that one renders scenes.
+// compute benchmark and the compile-only isa; `version` as fcomb has it), linked without OpenImageIO, tinygltf or GLFW
+// so it runs on a bare GPU machine (tools/device-check.sh). Its bench has no fragment section: that one renders scenes.
 #include <CLI/CLI.hpp>
 
 #include "cli/app.hpp"
