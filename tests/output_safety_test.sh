@@ -21,7 +21,7 @@ one_line_escaped() {  # the message quotes the bad bytes as \xNN: valid UTF-8, o
   "$@" >"$tmp/out" 2>"$tmp/err"
   [ $? -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q 'xFF' "$tmp/err" && iconv -f UTF-8 -t UTF-8 "$tmp/err" >/dev/null
 }
-no_process() { ! pgrep -f "$1"; }  # no process whose command line matches the pattern
+no_process() { ! grep -aqs -- "$1" /proc/[0-9]*/cmdline; }  # no process whose command line matches the pattern
 no_temporaries() { ! find "$1" -name '.fcomb-*' | grep -q .; }
 
 cp "$assets/sphere.gltf" "$assets/sphere.bin" "$tmp/"
