@@ -100,8 +100,11 @@ add_library(fcomb_scene STATIC
   scene/texture_mips.cpp
   scene/normal_generation.cpp
 )
+# libpng directly too: a palette image's indices are checked unexpanded (texture_decode.cpp), which OpenImageIO
+# cannot do; it is OpenImageIO's own PNG library, so nothing new is installed.
+find_package(PNG REQUIRED)
 target_link_libraries(fcomb_scene PUBLIC fcomb_io glm::glm nlohmann_json::nlohmann_json
-                      PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO fmt::fmt)
+                      PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO PNG::PNG fmt::fmt)
 
 # fcomb_shading: a Scene and the options -> what the GPU is given (the ShadingPlan: one pipeline and coefficient block
 # per (model, n) a scene uses), the lights and the camera.

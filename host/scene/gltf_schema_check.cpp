@@ -107,9 +107,14 @@ std::optional<double> integer(const json& o, std::string_view key, const At& at,
   return v->get<double>();
 }
 
-// glTFid.schema.json: an index is an integer >= 0 (tinygltf reads an explicit -1 as "absent").
+// glTFid.schema.json: an index is an integer >= 0 (tinygltf reads an explicit -1 as "absent"). tinygltf holds
+// indices in an int, so one above 2^31 - 1 would wrap (2^40 became 0) before the loader could say it is missing.
 std::optional<double> id(const json& o, std::string_view key, const At& at, bool required = false) {
-  return integer(o, key, at.cite("glTFid.schema.json"), at_least(0), required);
+  const auto v = integer(o, key, at.cite("glTFid.schema.json"), at_least(0), required);
+  if (v && *v > 2147483647.0) {
+    throw InputError(fmt::format("{} is {}; fcomb's limit for an index is 2^31 - 1", (at / key).path, *v));
+  }
+  return v;
 }
 
 void boolean(const json& o, std::string_view key, const At& at) {
@@ -351,6 +356,37 @@ void check_accessor(const json& a, const At& at) {
     check_sparse(object(*s, at / "sparse"), (at / "sparse").cite("accessor.sparse.schema.json"), *count);
 }
 
+// A data URI's payload must be base64 (RFC 4648 alphabet, '=' padding only at the end): tinygltf's decoder stops at
+// the first other character and nothing checks the rest, so "AAAA!!!!" read as the bytes of "AAAA".
+void check_data_uri(const json& o, const At& at) {
+  const json* uri = member(o, "uri");
+  if (!uri || !uri->is_string()) return;
+  const std::string& s = uri->get_ref<const std::string&>();
+  if (s.rfind("data:", 0) != 0) return;
+  const std::size_t comma = s.find(',');
+  const At here = (at / "uri").cite("specification, 3.6.1.2 URIs; RFC 2397, RFC 4648");
+  if (comma == std::string::npos || comma < 12 || s.compare(comma - 7, 7, ";base64") != 0) {
+    fail(here, "is a data URI that is not base64 (\"data:<type>;base64,<payload>\")");
+  }
+  std::size_t n = s.size() - comma - 1;
+  std::size_t pad = 0;
+  while (pad < 2 && n > 0 && s[comma + n] == '=') {
+    --n;
+    ++pad;
+  }
+  for (std::size_t i = comma + 1; i <= comma + n; ++i) {
+    const char c = s[i];
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
+    if (!ok) {
+      fail(here, fmt::format("has a character that is not base64 at offset {} of its payload ({})", i - comma - 1,
+                             shown(json(std::string(1, c)))));
+    }
+  }
+  if ((n + pad) % 4 == 1 || (pad > 0 && (n + pad) % 4 != 0)) {
+    fail(here, fmt::format("has a base64 payload of {} characters, not a whole number of bytes", n + pad));
+  }
+}
+
 void check_buffer_view(const json& v, const At& at) {
   id(v, "buffer", at, true);
   integer(v, "byteOffset", at, at_least(0));
@@ -364,6 +400,46 @@ void check_buffer_view(const json& v, const At& at) {
 void check_buffer(const json& b, const At& at) {
   integer(b, "byteLength", at, at_least(1), true);
   if (const json* uri = member(b, "uri"); uri && !uri->is_string()) fail(at / "uri", "must be a string");
+  check_data_uri(b, at);
+}
+
+// fcomb's bound on KHR_texture_transform's numbers: the composed 2x3 matrix is float32 on the GPU, and a UV moved
+// or repeated more than a million times is no texture anyone draws (1e308 would overflow to inf there).
+constexpr double kMaxTransform = 1e6;
+
+// KHR_texture_transform (textureInfo.KHR_texture_transform.schema.json): offset and scale 2 numbers, rotation a
+// number, texCoord a glTFid-like integer >= 0.
+void check_texture_transform(const json& ext, const At& at) {
+  const json& t = object(ext, at);
+  const Range bound{-kMaxTransform, false, kMaxTransform, false};
+  const At lim = at.cite("KHR_texture_transform; the bound is fcomb's, the matrix is float32");
+  number_array(t, "offset", at, 2);
+  number_array(t, "offset", lim, 2, bound);
+  number_array(t, "scale", at, 2);
+  number_array(t, "scale", lim, 2, bound);
+  number(t, "rotation", at);
+  number(t, "rotation", lim, bound);
+  integer(t, "texCoord", at, at_least(0));
+}
+
+// textureInfo.schema.json (and its normal / occlusion refinements): index required, texCoord >= 0, occlusion
+// strength in [0, 1], normal scale a number.
+void check_texture_info(const json& m, std::string_view key, const At& at, const char* source) {
+  const json* v = member(m, key);
+  if (!v) return;
+  const At here = (at / key).cite(source);
+  object(*v, here);
+  id(*v, "index", here, true);
+  integer(*v, "texCoord", here, at_least(0));
+  if (key == "occlusionTexture") number(*v, "strength", here, unit_interval());
+  if (key == "normalTexture") number(*v, "scale", here);
+  if (const json* ext = member(*v, "extensions")) {
+    object(*ext, here / "extensions");
+    if (const json* t = member(*ext, "KHR_texture_transform")) {
+      check_texture_transform(*t,
+                              (here / "extensions.KHR_texture_transform").cite("KHR_texture_transform.schema.json"));
+    }
+  }
 }
 
 void check_material(const json& m, const At& at) {
@@ -373,7 +449,12 @@ void check_material(const json& m, const At& at) {
     number_array(*pbr, "baseColorFactor", pat, 4, unit_interval());
     number(*pbr, "metallicFactor", pat, unit_interval());
     number(*pbr, "roughnessFactor", pat, unit_interval());
+    check_texture_info(*pbr, "baseColorTexture", pat, "textureInfo.schema.json");
+    check_texture_info(*pbr, "metallicRoughnessTexture", pat, "textureInfo.schema.json");
   }
+  check_texture_info(m, "normalTexture", at, "material.normalTextureInfo.schema.json");
+  check_texture_info(m, "occlusionTexture", at, "material.occlusionTextureInfo.schema.json");
+  check_texture_info(m, "emissiveTexture", at, "textureInfo.schema.json");
   number_array(m, "emissiveFactor", at, 3, unit_interval());
   string_enum(m, "alphaMode", at, {"OPAQUE", "MASK", "BLEND"});
   // material.schema.json, alphaCutoff: "This value MUST be ignored for other alpha modes. When alphaMode is not
@@ -383,6 +464,30 @@ void check_material(const json& m, const At& at) {
     fail(at / "alphaCutoff", "is defined without alphaMode (it must not be; it is MASK mode's threshold)");
   }
   boolean(m, "doubleSided", at);
+}
+
+void check_texture(const json& t, const At& at) {
+  id(t, "sampler", at);
+  id(t, "source", at);
+}
+
+void check_sampler(const json& s, const At& at) {
+  int_enum(s, "magFilter", at, {9728, 9729});                          // NEAREST, LINEAR
+  int_enum(s, "minFilter", at, {9728, 9729, 9984, 9985, 9986, 9987});  // and the four mipmap modes
+  int_enum(s, "wrapS", at, {33071, 33648, 10497});                     // CLAMP_TO_EDGE, MIRRORED_REPEAT, REPEAT
+  int_enum(s, "wrapT", at, {33071, 33648, 10497});
+}
+
+void check_image(const json& image, const At& at) {
+  const json* uri = member(image, "uri");
+  if (uri && !uri->is_string()) fail(at / "uri", "must be a string, not " + shown(*uri));
+  string_enum(image, "mimeType", at, {"image/jpeg", "image/png"});
+  const bool view = id(image, "bufferView", at).has_value();
+  // image.schema.json: "oneOf" uri or bufferView; "dependencies": bufferView needs mimeType.
+  if (view && uri) fail(at, "has both uri and bufferView (it has one or the other)");
+  if (!view && !uri) fail(at, "has neither uri nor bufferView (it needs one)");
+  if (view && !member(image, "mimeType")) fail(at / "mimeType", "is required when bufferView is defined");
+  check_data_uri(image, at);
 }
 
 // zfar must be greater than znear (camera.perspective / camera.orthographic: the zfar description).
@@ -475,6 +580,9 @@ void check_gltf_schema(const nlohmann::json& doc) {
   each(doc, "bufferViews", "bufferView.schema.json", check_buffer_view);
   each(doc, "buffers", "buffer.schema.json", check_buffer);
   each(doc, "materials", "material.schema.json", check_material);
+  each(doc, "textures", "texture.schema.json", check_texture);
+  each(doc, "samplers", "sampler.schema.json", check_sampler);
+  each(doc, "images", "image.schema.json", check_image);
   each(doc, "cameras", "camera.schema.json", check_camera);
   check_position_bounds(doc);
   if (const json* ext = member(doc, "extensions"); ext && ext->is_object()) {

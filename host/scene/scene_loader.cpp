@@ -1,7 +1,13 @@
 #include "scene/scene_loader.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -74,6 +80,34 @@ SceneBytes read_scene_bytes(const std::filesystem::path& path) {
       std::memcpy(&json_length, header.data() + 12, 4);
       check_json_size(json_length, what);
     }
+    // glb header, "length": the total length of the Binary glTF, header and chunks (specification 4.4.2), so the
+    // file holds nothing else; and the chunks tile that length exactly (4.4.3). Both are checked on the chunk
+    // headers before the file is read, so trailing gigabytes are refused, not read.
+    if (got >= 12) {
+      uint32_t length = 0;
+      std::memcpy(&length, header.data() + 8, 4);
+      if (length != size) {
+        throw InputError(fmt::format("malformed glTF {}: the .glb header's length is {} bytes, the file has {} ({})",
+                                     what, length, size, length < size ? "trailing data" : "truncated"));
+      }
+      uint64_t at = 12;
+      for (int chunk = 0; at < size; ++chunk) {
+        std::array<unsigned char, 8> c{};
+        in.seekg(static_cast<std::streamoff>(at));
+        in.read(reinterpret_cast<char*>(c.data()), 8);
+        if (chunk >= 64 || in.gcount() != 8) {
+          throw InputError(fmt::format("malformed glTF {}: .glb chunk {} at byte {}: {}", what, chunk, at,
+                                       chunk >= 64 ? "more than 64 chunks" : "truncated chunk header"));
+        }
+        uint32_t chunk_length = 0;
+        std::memcpy(&chunk_length, c.data(), 4);
+        at += 8 + uint64_t{chunk_length};
+        if (at > size) {
+          throw InputError(fmt::format("malformed glTF {}: .glb chunk {} ({} bytes) runs past the file's {} bytes",
+                                       what, chunk, chunk_length, size));
+        }
+      }
+    }
   } else {
     check_json_size(size, what);
   }
@@ -89,7 +123,7 @@ SceneBytes read_scene_bytes(const std::filesystem::path& path) {
 
 // Everything decided on the raw JSON before tinygltf walks it: size and nesting depth (tinygltf and nlohmann's
 // conversion recurse once per level), then the schema's rules, on an nlohmann parse of the bounded text.
-void check_raw_json(const SceneBytes& bytes, const std::string& what) {
+nlohmann::json check_raw_json(const SceneBytes& bytes, const std::string& what) {
   const std::string_view text =
       bytes.binary ? glb_json_chunk(bytes.data.data(), bytes.data.size(), what)
                    : std::string_view(reinterpret_cast<const char*>(bytes.data.data()), bytes.data.size());
@@ -105,16 +139,41 @@ void check_raw_json(const SceneBytes& bytes, const std::string& what) {
   } catch (const InputError& e) {
     throw InputError(fmt::format("malformed glTF {}: {}", what, e.what()));
   }
+  return doc;
 }
 
-// External files (buffers, images) are read only if they are regular files inside the scene's folder (after
-// resolving "..", percent-encoding -- tinygltf decodes it first -- and symbolic links): a URI such as
-// "../../etc/passwd", an absolute path, a link out of the folder or a device file is refused. The scene file itself
-// is always allowed. tinygltf also looks relative to the working directory; the same rule applies there.
+// External files (buffers, images) are read only if they are regular files inside the scene's folder: the URI,
+// percent-decoded by tinygltf and joined to the folder, must stay inside it lexically (no "..", absolute path or
+// other folder), and it is then opened once, component by component from the folder's own descriptor with
+// O_NOFOLLOW (openat), so no symbolic link is followed -- a link is refused wherever it points, and swapping a
+// file for a link after any check cannot redirect the read. The bytes come from that one descriptor, after fstat
+// says it is a regular file whose size is what the scene declares (an external buffer: exactly its byteLength,
+// checked before reading; an image: a PNG or JPEG whose container ends where the file does). tinygltf also looks
+// relative to the working directory; the same rule applies there.
 struct FolderJail {
-  std::filesystem::path root;                 // canonical folder of the scene
-  std::filesystem::path scene;                // canonical scene file
+  std::filesystem::path root;                          // canonical folder of the scene (opened as the jail)
+  std::filesystem::path base;                          // the same folder as tinygltf joins URIs to (absolute)
+  std::filesystem::path scene;                         // canonical scene file
+  std::map<std::filesystem::path, uint64_t> declared;  // external buffer (lexical path under base) -> byteLength
   std::vector<std::filesystem::path> read{};  // every file tinygltf read (the run's inputs: no output may replace one)
+};
+
+class Fd {
+ public:
+  explicit Fd(int fd) : fd_(fd) {}
+  ~Fd() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  int get() const { return fd_; }
+  void reset(int fd) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = fd;
+  }
+
+ private:
+  int fd_;
 };
 
 bool file_exists_any(const std::string& path, void*) {
@@ -122,27 +181,128 @@ bool file_exists_any(const std::string& path, void*) {
   return std::filesystem::exists(path, ec);  // existing but refused files fail in read_inside, with a reason
 }
 
+bool pread_all(int fd, unsigned char* out, std::size_t n, uint64_t offset) {
+  while (n > 0) {
+    const ssize_t got = ::pread(fd, out, n, static_cast<off_t>(offset));
+    if (got <= 0) return false;
+    out += got;
+    n -= static_cast<std::size_t>(got);
+    offset += static_cast<uint64_t>(got);
+  }
+  return true;
+}
+
+// An image file's container must end where the file does (texture_decode.hpp checks the rest once it is read): a
+// PNG's chunk headers are walked to IEND, a JPEG must end with its EOI marker. Decided before reading, so a 1x1
+// PNG followed by a gigabyte of zeros costs a few reads, not a gigabyte.
+std::string image_file_problem(int fd, uint64_t size) {
+  std::array<unsigned char, 8> head{};
+  if (size < 8 || !pread_all(fd, head.data(), 8, 0)) return {};
+  static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (std::memcmp(head.data(), png, 8) == 0) {
+    uint64_t at = 8;
+    for (uint64_t chunks = 0; at + 12 <= size && chunks < (1u << 20); ++chunks) {
+      std::array<unsigned char, 8> c{};
+      if (!pread_all(fd, c.data(), 8, at)) return "unreadable";
+      const uint64_t length = (uint64_t{c[0]} << 24) | (uint64_t{c[1]} << 16) | (uint64_t{c[2]} << 8) | c[3];
+      at += 12 + length;
+      if (std::memcmp(c.data() + 4, "IEND", 4) == 0) {
+        return at < size ? fmt::format("{} bytes after the PNG's IEND chunk (trailing data)", size - at) : "";
+      }
+    }
+    return {};  // truncated or odd: the decoder's check names it
+  }
+  if (head[0] == 0xff && head[1] == 0xd8 && head[2] == 0xff) {
+    std::array<unsigned char, 2> tail{};
+    if (!pread_all(fd, tail.data(), 2, size - 2)) return "unreadable";
+    if (tail[0] != 0xff || tail[1] != 0xd9)
+      return "a JPEG that does not end with its end-of-image marker "
+             "(truncated, or trailing data)";
+  }
+  return {};
+}
+
 bool read_inside(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
   auto& jail = *static_cast<FolderJail*>(user);
-  std::error_code ec;
-  const std::filesystem::path real = std::filesystem::weakly_canonical(path, ec);
-  if (ec) {
-    if (err) *err += "cannot resolve the path";
+  auto refuse = [&](const std::string& why) {
+    if (err) *err += why;
     return false;
+  };
+  std::error_code ec;
+  const std::filesystem::path full = std::filesystem::absolute(path, ec).lexically_normal();
+  if (ec) return refuse("cannot resolve the path");
+  const std::filesystem::path rel = full.lexically_relative(jail.base);
+  if (rel.empty() || rel.is_absolute() || *rel.begin() == ".." || rel == ".") {
+    return refuse("refused: outside the scene's folder " + jail.root.string());
   }
-  if (real != jail.scene) {
-    const std::filesystem::path rel = real.lexically_relative(jail.root);
-    if (rel.empty() || rel.is_absolute() || *rel.begin() == "..") {
-      if (err) *err += "refused: outside the scene's folder " + jail.root.string();
-      return false;
+  Fd fd(::open(jail.root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (fd.get() < 0) return refuse(fmt::format("cannot open the scene's folder: {}", std::strerror(errno)));
+  for (auto it = rel.begin(); it != rel.end(); ++it) {
+    const bool last = std::next(it) == rel.end();
+    const int flags = O_NOFOLLOW | O_CLOEXEC | (last ? O_RDONLY | O_NONBLOCK : O_PATH | O_DIRECTORY);
+    const int next = ::openat(fd.get(), it->c_str(), flags);
+    if (next < 0) {
+      if (errno == ELOOP || (errno == ENOTDIR && !last)) {
+        return refuse(
+            fmt::format("refused: '{}' is a symbolic link (links are not followed: they could lead "
+                        "outside the scene's folder)",
+                        it->string()));
+      }
+      return refuse(fmt::format("cannot open: {}", std::strerror(errno)));
     }
-    if (!std::filesystem::is_regular_file(real, ec)) {
-      if (err) *err += "refused: not a regular file";
-      return false;
-    }
+    fd.reset(next);
   }
-  jail.read.push_back(real);
-  return tinygltf::ReadWholeFile(out, err, path, nullptr);
+  struct stat st {};
+  if (::fstat(fd.get(), &st) != 0) return refuse(fmt::format("cannot stat: {}", std::strerror(errno)));
+  if (!S_ISREG(st.st_mode)) return refuse("refused: not a regular file");
+  const auto size = static_cast<uint64_t>(st.st_size);
+  if (const auto d = jail.declared.find(full); d != jail.declared.end()) {
+    // A larger file is refused, as a shorter one: the validator's BUFFER_BYTE_LENGTH_MISMATCH, and tinygltf's own
+    // check after reading -- here before, so a gigabyte .bin declared as 140 bytes is not read.
+    if (size != d->second) {
+      return refuse(
+          fmt::format("file size mismatch: the file has {} bytes, its buffer's byteLength is {}", size, d->second));
+    }
+  } else if (const std::string problem = image_file_problem(fd.get(), size); !problem.empty()) {
+    return refuse(problem);
+  }
+  if (size > std::numeric_limits<std::size_t>::max() / 2) return refuse("too large");
+  out->resize(static_cast<std::size_t>(size));
+  if (!pread_all(fd.get(), out->data(), out->size(), 0)) return refuse("read failed or the file changed size");
+  jail.read.push_back(jail.root / rel);
+  return true;
+}
+
+// The external buffer files the JSON declares, as read_inside will be asked for them (tinygltf percent-decodes
+// the URI and joins it to the folder), with their byteLength.
+std::map<std::filesystem::path, uint64_t> declared_buffers(const nlohmann::json& doc,
+                                                           const std::filesystem::path& base) {
+  std::map<std::filesystem::path, uint64_t> out;
+  const auto it = doc.find("buffers");
+  if (it == doc.end() || !it->is_array()) return out;
+  for (const auto& b : *it) {
+    const auto uri = b.find("uri");
+    const auto length = b.find("byteLength");
+    if (uri == b.end() || !uri->is_string() || length == b.end() || !length->is_number()) continue;
+    const std::string& u = uri->get_ref<const std::string&>();
+    if (u.rfind("data:", 0) == 0) continue;
+    std::string decoded;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      if (u[i] == '%' && i + 2 < u.size() && std::isxdigit(static_cast<unsigned char>(u[i + 1])) &&
+          std::isxdigit(static_cast<unsigned char>(u[i + 2]))) {
+        decoded += static_cast<char>(std::stoi(u.substr(i + 1, 2), nullptr, 16));
+        i += 2;
+      } else {
+        decoded += u[i];
+      }
+    }
+    const auto key = (base / decoded).lexically_normal();
+    const auto bytes = static_cast<uint64_t>(std::max(0.0, length->get<double>()));
+    // Two buffers naming one file with different lengths: no single size fits, tinygltf's check decides.
+    if (const auto [pos, fresh] = out.emplace(key, bytes); !fresh && pos->second != bytes) pos->second = UINT64_MAX;
+  }
+  for (auto i = out.begin(); i != out.end();) i = i->second == UINT64_MAX ? out.erase(i) : std::next(i);
+  return out;
 }
 
 tinygltf::Model parse_file(const std::filesystem::path& path, std::vector<std::filesystem::path>& files_read) {
@@ -157,10 +317,12 @@ tinygltf::Model parse_file(const std::filesystem::path& path, std::vector<std::f
   FolderJail jail;
   jail.scene = std::filesystem::weakly_canonical(path, ec);
   if (!ec) jail.root = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec).parent_path(), ec);
+  if (!ec) jail.base = std::filesystem::absolute(path, ec).parent_path().lexically_normal();
+  if (!ec) jail.root = std::filesystem::weakly_canonical(jail.base, ec);  // the folder tinygltf resolves against
   if (ec) throw InputError(fmt::format("cannot read scene {}: {}", path.string(), ec.message()));
   loader.SetFsCallbacks({file_exists_any, tinygltf::ExpandFilePath, read_inside, tinygltf::WriteWholeFile, &jail});
   const SceneBytes bytes = read_scene_bytes(path);
-  check_raw_json(bytes, path.string());
+  jail.declared = declared_buffers(check_raw_json(bytes, path.string()), jail.base);
   tinygltf::Model model;
   images.model = &model;
   std::string err;
@@ -175,6 +337,22 @@ tinygltf::Model parse_file(const std::filesystem::path& path, std::vector<std::f
   if (!ok) {
     throw InputError(fmt::format("malformed glTF {}: {}", path.string(),
                                  one_line(err.empty() ? "tinygltf could not parse it" : err)));
+  }
+  // One rule for every image the file lists, used by a texture or not: it must be read and decoded (tinygltf
+  // decodes them all as it parses, so a corrupt one is refused wherever it sits; a missing, unreadable or refused
+  // file -- which tinygltf only warns about -- is refused the same way).
+  for (std::size_t i = 0; i < model.images.size(); ++i) {
+    const tinygltf::Image& image = model.images[i];
+    if (image.image.empty()) {
+      std::string name = fmt::format("image {}", i);
+      if (!image.uri.empty() && image.uri.rfind("data:", 0) != 0) name += " '" + image.uri + "'";
+      std::string why = one_line(warn);
+      if (why.size() > 300) why = why.substr(0, 297) + "...";
+      throw InputError(
+          fmt::format("malformed glTF {}: {} could not be read (missing file, unreadable, or outside "
+                      "the scene's folder){}",
+                      path.string(), name, why.empty() ? "" : ": " + why));
+    }
   }
   files_read = jail.read;
   files_read.push_back(jail.scene);

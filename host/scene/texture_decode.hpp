@@ -19,6 +19,11 @@ inline constexpr uint32_t kMaxTextureSide = 16384;  // per side, as the render t
 // All images of a scene together (512 MiB RGBA8); a 16-bit image counts 3 times (its RGBA16 and RGBA8 copies).
 inline constexpr uint64_t kMaxTexturePixels = uint64_t{1} << 27;
 
+// The container checked before any pixel is decoded (throws InputError "<name>: <why>"): a PNG's chunks or a JPEG's
+// markers cover the bytes exactly (truncated files and trailing data are refused), JPEG is Huffman-coded, and the
+// compressed data is large enough for the dimensions the header claims.
+void check_image_structure(const unsigned char* bytes, std::size_t size, const std::string& name);
+
 // Throws InputError "<name>: <why>" for bytes that are not a PNG or JPEG, a header over the limits, a decode failure,
 // or more than `budget` pixels. Pixels come out as RGBA8 (grey replicated, alpha 255 when absent), unassociated
 // alpha, rows top to bottom; a 16-bit PNG also as RGBA16 in `rgba16`, with `rgba` its rounding to 8 bits.

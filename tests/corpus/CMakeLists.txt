@@ -15,6 +15,14 @@ add_test(NAME cli_numbers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_numbers_test.s
                                   ${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.py ${_fcomb_vm_flag})
 set_tests_properties(cli_numbers PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS "vulkan;reliability" TIMEOUT 900)
 
+# What the texture pixel budget costs in resident memory, the figure docs/rendering.md states (issue 25); two small
+# renders. ulimit-free: it measures peak RSS with wait4. Not under ASan (its allocator's own reservations).
+if(NOT CMAKE_CXX_FLAGS MATCHES "fsanitize=[^ ]*address")
+  add_test(NAME texture_memory COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/texture_memory_test.py $<TARGET_FILE:fcomb>)
+  set_tests_properties(texture_memory PROPERTIES ENVIRONMENT "${FCOMB_VK_TEST_ENV}" LABELS "vulkan;reliability"
+                                      SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
 add_executable(fcomb_repeat_tests repeat_test.cpp)
 target_link_libraries(fcomb_repeat_tests PRIVATE fcomb_render fcomb_conform fcomb_render_test_scenes GTest::gtest_main)
 target_include_directories(fcomb_repeat_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)

@@ -132,6 +132,7 @@ def mutate(fn, **base_args):
 
 from corpus_schema import hostile_and_schema_cases  # noqa: E402  (the cases added for issue 15)
 from corpus_geometry import geometry_cases  # noqa: E402  (sparse accessors and primitive modes, issue 13)
+from corpus_images import image_cases  # noqa: E402  (textures, images and memory bounds, issue 25)
 
 
 def main():
@@ -212,7 +213,7 @@ def main():
           r"outside the scene's folder", "../../etc/passwd")
     c.bad("uri_absolute.gltf", with_uri("/etc/passwd", n), r"outside|folder|directory|not found|absolute",
           "absolute /etc/passwd")
-    c.bad("uri_symlink_outside.gltf", with_uri("escape_link.bin", n), r"outside the scene's folder",
+    c.bad("uri_symlink_outside.gltf", with_uri("escape_link.bin", n), r"symbolic link",
           "a symlink in the folder that points outside it")
     c.bad("uri_dev_zero.gltf", with_uri("/dev/zero", n), r"outside|folder|directory|not found|absolute|regular",
           "a device file")
@@ -479,6 +480,7 @@ def main():
          pos=[(-3e38, -3e38, 0), (3e38, -3e38, 0), (3e38, 3e38, 0), (-3e38, 3e38, 0)])
     hostile_and_schema_cases(c, case, good, set_, gltf_bytes=gltf_bytes, base=base)
     geometry_cases(c, base, gltf_bytes, pack_positions)
+    image_cases(c, case, good, base, gltf_bytes, glb_bytes)
     c.write_manifest()
     bad = sum(1 for r in c.rows if r[1] == "2")
     print("make_corpus: %d scenes (%d malformed, %d valid) in %s" % (len(c.rows), bad, len(c.rows) - bad, c.out))

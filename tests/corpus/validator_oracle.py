@@ -54,6 +54,14 @@ LIMITS = [
     ("world transforms must stay finite", r"world transform is not finite", "float overflow of node products"),
     ("zero-filled accessors are at most 2^20 elements", r"limit for zero-filled accessors",
      "an accessor without a bufferView is allocated from a few bytes of JSON"),
+    ("texture transforms are bounded", r"the bound is fcomb's, the matrix is float32",
+     "KHR_texture_transform offset, scale and rotation within 1e6: the composed matrix is float32 on the GPU"),
+    ("symbolic links are not followed", r"is a symbolic link \(links are not followed",
+     "the folder is opened component by component with O_NOFOLLOW: no link can lead out of it"),
+    ("images are checked whole", r"truncated (JPEG|PNG)|after the (PNG|JPEG)'s|header claims [0-9]+x[0-9]+, but|"
+     r"arithmetic-coded JPEG|JPEG that does not end", "the validator reads an image's header only"),
+    ("every listed image must be read", r"image [0-9]+ .*could not be read",
+     "used or not, as a corrupt unused image always was (tinygltf decodes every image)"),
 ]
 
 
