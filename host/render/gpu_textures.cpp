@@ -1,5 +1,8 @@
 #include "render/gpu_textures.hpp"
 
+#include <utility>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "fcomb/vk/buffer.hpp"
@@ -21,14 +24,17 @@ VkSamplerAddressMode address(int wrap) {
   }
 }
 
-// Uploads `chain` into a new image of `format` and leaves it in SHADER_READ_ONLY_OPTIMAL.
+// Uploads `chain` into a new image of `format` and leaves it in SHADER_READ_ONLY_OPTIMAL. The chain's bytes are
+// freed once they are in the staging buffer, before the copy: at most two copies of a texture (staging and image)
+// exist beside the scene's decoded pixels, not three (docs/rendering.md, the memory a budget pixel costs).
 std::unique_ptr<vk::Image> upload(const vk::Device& device, VkFormat format, uint32_t width, uint32_t height,
-                                  const MipChain& chain) {
+                                  MipChain chain) {
   auto image = std::make_unique<vk::Image>(
       device, vk::ImageDesc{format, width, height, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                             VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, chain.levels});
   vk::Buffer staging = vk::Buffer::host_visible(device, chain.bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   staging.write_bytes(chain.bytes.data(), chain.bytes.size());
+  std::vector<uint8_t>().swap(chain.bytes);
   std::vector<VkDeviceSize> offsets(chain.offsets.begin(), chain.offsets.end());
   device.submit_and_wait([&](VkCommandBuffer cb) {
     vk::barrier::image(cb, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
@@ -110,11 +116,11 @@ const vk::Image& GpuTextures::image(uint32_t scene_image, bool srgb) {
     // requires it for sampled images, not for linear filtering); the sRGB slots have no 16-bit format.
     const bool wide = !srgb && !img.rgba16.empty() &&
                       vk::supports_optimal_features(device_, VK_FORMAT_R16G16B16A16_UNORM, kSampledFeatures);
-    const MipChain chain = wide ? make_mip_chain16(img) : make_mip_chain(img, srgb);
+    MipChain chain = wide ? make_mip_chain16(img) : make_mip_chain(img, srgb);
     const VkFormat format =
         wide ? VK_FORMAT_R16G16B16A16_UNORM : (srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM);
-    slot = upload(device_, format, img.width, img.height, chain);
     bytes_ += chain.bytes.size();
+    slot = upload(device_, format, img.width, img.height, std::move(chain));
   }
   return *slot;
 }

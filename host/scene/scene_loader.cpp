@@ -242,13 +242,16 @@ bool read_inside(std::vector<unsigned char>* out, std::string* err, const std::s
     const int flags = O_NOFOLLOW | O_CLOEXEC | (last ? O_RDONLY | O_NONBLOCK : O_PATH | O_DIRECTORY);
     const int next = ::openat(fd.get(), it->c_str(), flags);
     if (next < 0) {
-      if (errno == ELOOP || (errno == ENOTDIR && !last)) {
+      const int error = errno;
+      struct stat link {};
+      if (error == ELOOP ||
+          (::fstatat(fd.get(), it->c_str(), &link, AT_SYMLINK_NOFOLLOW) == 0 && S_ISLNK(link.st_mode))) {
         return refuse(
             fmt::format("refused: '{}' is a symbolic link (links are not followed: they could lead "
                         "outside the scene's folder)",
                         it->string()));
       }
-      return refuse(fmt::format("cannot open: {}", std::strerror(errno)));
+      return refuse(fmt::format("cannot open: {}", std::strerror(error)));
     }
     fd.reset(next);
   }

@@ -88,6 +88,12 @@ uint32_t be32(const unsigned char* p) {
 }
 uint32_t be16(const unsigned char* p) { return (uint32_t{p[0]} << 8) | uint32_t{p[1]}; }
 
+void check_side(uint32_t w, uint32_t h, const std::string& name) {
+  if (w > kMaxTextureSide || h > kMaxTextureSide) {
+    throw InputError(fmt::format("{}: {}x{} exceeds the limit of {} pixels per side", name, w, h, kMaxTextureSide));
+  }
+}
+
 // A palette image's indices must name palette entries (PNG 11.2.3, PLTE: "the number of palette entries shall not
 // exceed the range that can be represented in the image bit depth"; an index past the last entry is an error).
 // libpng only warns about it on read, and OpenImageIO drops the warning, so the indices are read here with libpng,
@@ -165,6 +171,7 @@ void check_png(const unsigned char* b, std::size_t size, const std::string& name
   if (pos != size) {
     throw InputError(fmt::format("{}: {} bytes after the PNG's IEND chunk (trailing data)", name, size - pos));
   }
+  check_side(w, h, name);
   const uint32_t channels = colour == 0 || colour == 3 ? 1 : colour == 2 ? 3 : colour == 4 ? 2 : 4;
   const uint64_t row = 1 + (uint64_t{w} * channels * std::max(depth, 1u) + 7) / 8;
   const uint64_t raw = row * h;
@@ -233,6 +240,7 @@ void check_jpeg(const unsigned char* b, std::size_t size, const std::string& nam
         fmt::format("{}: {} bytes after the JPEG's end-of-image marker (trailing data)", name, size - pos));
   }
   if (!sof) throw InputError(name + ": corrupt JPEG (no frame header)");
+  check_side(w, h, name);
   const uint64_t mcus = uint64_t{(w + 8 * hmax - 1) / (8 * hmax)} * ((h + 8 * vmax - 1) / (8 * vmax));
   if (scan_bytes * 8 < mcus) {
     throw InputError(fmt::format("{}: JPEG header claims {}x{}, but {} bytes of scan data cannot hold its {} blocks",

@@ -16,7 +16,10 @@ struct Image;
 namespace fcomb::render {
 
 inline constexpr uint32_t kMaxTextureSide = 16384;  // per side, as the render target limit
-// All images of a scene together (512 MiB RGBA8); a 16-bit image counts 3 times (its RGBA16 and RGBA8 copies).
+// All images of a scene together (512 MiB of decoded RGBA8); a 16-bit image counts 3 times (its RGBA16 and RGBA8
+// copies). What a render really holds at its peak is about 15 bytes per budget pixel (the decoded pixels, then the
+// staging buffer and lavapipe's image, each with its mip chain): 2.1 GB resident at the full budget, measured;
+// docs/rendering.md states it and ctest texture_memory holds it.
 inline constexpr uint64_t kMaxTexturePixels = uint64_t{1} << 27;
 
 // The container checked before any pixel is decoded (throws InputError "<name>: <why>"): a PNG's chunks or a JPEG's

@@ -202,6 +202,10 @@ def main():
     if os.path.lexists(link):
         os.remove(link)
     os.symlink(os.path.join("..", "secret.bin"), link)
+    for name, target in [("inside_link.bin", "quad.bin"), ("sub_link", "sub")]:  # links that stay inside
+        if os.path.lexists(os.path.join(c.scenes, name)):
+            os.remove(os.path.join(c.scenes, name))
+        os.symlink(target, os.path.join(c.scenes, name))
     n = len(valid_data)
     c.bad("uri_parent_dir.gltf", with_uri("../secret.bin", n), r"outside the scene's folder",
           "buffer URI ../secret.bin: valid bytes, outside the scene's folder")
@@ -215,6 +219,11 @@ def main():
           "absolute /etc/passwd")
     c.bad("uri_symlink_outside.gltf", with_uri("escape_link.bin", n), r"symbolic link",
           "a symlink in the folder that points outside it")
+    c.bad("uri_symlink_inside.gltf", with_uri("inside_link.bin", n), r"'inside_link\.bin' is a symbolic link",
+          "a symlink to quad.bin beside it: no link is followed, wherever it points (the jail opens each component "
+          "with O_NOFOLLOW, so a file swapped for a link between a check and the read cannot escape)")
+    c.bad("uri_symlink_folder.gltf", with_uri("sub_link/quad.bin", n), r"'sub_link' is a symbolic link",
+          "a path through a symlinked folder inside the scene's folder")
     c.bad("uri_dev_zero.gltf", with_uri("/dev/zero", n), r"outside|folder|directory|not found|absolute|regular",
           "a device file")
     c.bad("uri_missing_file.gltf", with_uri("missing.bin", n), r"not found|missing|buffer",

@@ -3,8 +3,8 @@
 
     texture_memory_test.py FCOMB [--side N]
 
-Renders the corpus's one-quad scene twice, without a texture and with one N x N grey PNG (default 2048: 4 Mi
-pixels, a 4 KB file), each in its own process, and reads each one's peak resident set from os.wait4. The
+Renders the corpus's one-quad scene twice, without a texture and with one N x N grey PNG (default 4096: 16 Mi
+pixels, a 17 KB file), each in its own process, and reads each one's peak resident set from os.wait4. The
 difference per texture pixel is what a budget pixel (kMaxTexturePixels, host/scene/texture_decode.hpp) really
 costs: the decoded RGBA8 image, its mip chain, the staging buffer and lavapipe's image (device memory is host
 memory there). It must stay within BYTES_PER_PIXEL, the figure docs/rendering.md states; the full budget's cost
@@ -23,7 +23,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from corpus_images import png, uri_of, textured  # noqa: E402
 from make_corpus import base, gltf_bytes  # noqa: E402
 
-BYTES_PER_PIXEL = 24  # docs/rendering.md: "about 21 bytes per budget pixel"
+BYTES_PER_PIXEL = 16  # docs/rendering.md: "about 15 bytes per budget pixel" (17.8 here before issue 25)
 BUDGET = 1 << 27
 
 
@@ -37,7 +37,7 @@ def peak_rss_kib(cmd):
 
 def main():
     fcomb = sys.argv[1]
-    side = int(sys.argv[sys.argv.index("--side") + 1]) if "--side" in sys.argv else 2048
+    side = int(sys.argv[sys.argv.index("--side") + 1]) if "--side" in sys.argv else 4096
     if os.environ.get("ASAN_OPTIONS") is not None or "asan" in fcomb:
         print("texture_memory: skipped under ASan")
         return 77
