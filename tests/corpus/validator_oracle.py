@@ -59,7 +59,10 @@ LIMITS = [
     ("symbolic links are not followed", r"is a symbolic link \(links are not followed",
      "the folder is opened component by component with O_NOFOLLOW: no link can lead out of it"),
     ("images are checked whole", r"truncated (JPEG|PNG)|after the (PNG|JPEG)'s|header claims [0-9]+x[0-9]+, but|"
-     r"arithmetic-coded JPEG|JPEG that does not end", "the validator reads an image's header only"),
+     r"arithmetic-coded JPEG|JPEG that does not end|PNG palette index [0-9]+ past",
+     "the validator reads an image's header only"),
+    ("non-base64 data URIs", r"not base64", "tinygltf's decoder stops at the first other character"),
+    ("a .glb has at most 64 chunks", r"more than 64 chunks", "the chunk headers are walked before the file is read"),
     ("every listed image must be read", r"image [0-9]+ .*could not be read",
      "used or not, as a corrupt unused image always was (tinygltf decodes every image)"),
 ]
