@@ -9,6 +9,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-tools vulkan-validationlayers
   glslang-tools glslc spirv-tools spirv-cross spirv-headers
   libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools libglfw3-dev
+  libpng-dev  # host/scene/texture_decode.cpp reads palette PNGs' indices with libpng (OpenImageIO's own PNG library)
   fonts-dejavu-core  # the label font (DejaVu Sans Mono) OpenImageIO's render_text draws with (host/image/text.hpp)
   libgtest-dev libgmock-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   python3 python3-venv
