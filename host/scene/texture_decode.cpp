@@ -113,30 +113,40 @@ void png_source(png_structp png, png_bytep out, png_size_t n) {
   src->at += n;
 }
 
-// The largest index in the image, or -1 when libpng cannot read it (the decoder then says why).
+// The largest index in the image, or -1 when libpng cannot read it (the decoder then says why). Two setjmp points:
+// the row buffer is sized between them, so nothing a longjmp could leave indeterminate is used after one.
 int max_palette_index(const unsigned char* b, std::size_t size) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, png_fail, png_quiet);
   if (!png) return -1;
   png_infop info = png_create_info_struct(png);
   PngSource src{b, size, 0};
-  std::vector<png_byte> row;
+  volatile bool header = false;
   volatile int max = -1;
+  int passes = 0;
+  png_uint_32 h = 0;
+  std::size_t row_bytes = 0;
   if (info && setjmp(png_jmpbuf(png)) == 0) {
     png_set_read_fn(png, &src, png_source);
     png_read_info(png, info);
     png_set_packing(png);  // 1, 2, 4-bit indices to one byte each, no palette expansion
-    const int passes = png_set_interlace_handling(png);
+    passes = png_set_interlace_handling(png);
     png_read_update_info(png, info);
-    row.resize(png_get_rowbytes(png, info));
-    const png_uint_32 h = png_get_image_height(png, info);
-    int m = 0;
-    for (int pass = 0; pass < passes; ++pass) {
-      for (png_uint_32 y = 0; y < h; ++y) {
-        png_read_row(png, row.data(), nullptr);
-        for (png_byte v : row) m = std::max<int>(m, v);
+    row_bytes = png_get_rowbytes(png, info);
+    h = png_get_image_height(png, info);
+    header = true;
+  }
+  if (header) {
+    std::vector<png_byte> row(row_bytes);
+    if (setjmp(png_jmpbuf(png)) == 0) {
+      int m = 0;
+      for (int pass = 0; pass < passes; ++pass) {
+        for (png_uint_32 y = 0; y < h; ++y) {
+          png_read_row(png, row.data(), nullptr);
+          for (png_byte v : row) m = std::max<int>(m, v);
+        }
       }
+      max = m;
     }
-    max = m;
   }
   png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
   return max;
