@@ -132,6 +132,7 @@ def mutate(fn, **base_args):
 
 from corpus_schema import hostile_and_schema_cases  # noqa: E402  (the cases added for issue 15)
 from corpus_geometry import geometry_cases  # noqa: E402  (sparse accessors and primitive modes, issue 13)
+from corpus_images import image_cases  # noqa: E402  (textures, images and memory bounds, issue 25)
 
 
 def main():
@@ -201,6 +202,10 @@ def main():
     if os.path.lexists(link):
         os.remove(link)
     os.symlink(os.path.join("..", "secret.bin"), link)
+    for name, target in [("inside_link.bin", "quad.bin"), ("sub_link", "sub")]:  # links that stay inside
+        if os.path.lexists(os.path.join(c.scenes, name)):
+            os.remove(os.path.join(c.scenes, name))
+        os.symlink(target, os.path.join(c.scenes, name))
     n = len(valid_data)
     c.bad("uri_parent_dir.gltf", with_uri("../secret.bin", n), r"outside the scene's folder",
           "buffer URI ../secret.bin: valid bytes, outside the scene's folder")
@@ -212,8 +217,13 @@ def main():
           r"outside the scene's folder", "../../etc/passwd")
     c.bad("uri_absolute.gltf", with_uri("/etc/passwd", n), r"outside|folder|directory|not found|absolute",
           "absolute /etc/passwd")
-    c.bad("uri_symlink_outside.gltf", with_uri("escape_link.bin", n), r"outside the scene's folder",
+    c.bad("uri_symlink_outside.gltf", with_uri("escape_link.bin", n), r"symbolic link",
           "a symlink in the folder that points outside it")
+    c.bad("uri_symlink_inside.gltf", with_uri("inside_link.bin", n), r"'inside_link\.bin' is a symbolic link",
+          "a symlink to quad.bin beside it: no link is followed, wherever it points (the jail opens each component "
+          "with O_NOFOLLOW, so a file swapped for a link between a check and the read cannot escape)")
+    c.bad("uri_symlink_folder.gltf", with_uri("sub_link/quad.bin", n), r"'sub_link' is a symbolic link",
+          "a path through a symlinked folder inside the scene's folder")
     c.bad("uri_dev_zero.gltf", with_uri("/dev/zero", n), r"outside|folder|directory|not found|absolute|regular",
           "a device file")
     c.bad("uri_missing_file.gltf", with_uri("missing.bin", n), r"not found|missing|buffer",
@@ -479,6 +489,7 @@ def main():
          pos=[(-3e38, -3e38, 0), (3e38, -3e38, 0), (3e38, 3e38, 0), (-3e38, 3e38, 0)])
     hostile_and_schema_cases(c, case, good, set_, gltf_bytes=gltf_bytes, base=base)
     geometry_cases(c, base, gltf_bytes, pack_positions)
+    image_cases(c, case, good, base, gltf_bytes, glb_bytes)
     c.write_manifest()
     bad = sum(1 for r in c.rows if r[1] == "2")
     print("make_corpus: %d scenes (%d malformed, %d valid) in %s" % (len(c.rows), bad, len(c.rows) - bad, c.out))
