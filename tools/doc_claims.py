@@ -17,7 +17,7 @@ import os
 import re
 import sys
 
-from fcomb_tools import BadInput, load_json
+from fcomb_tools import BadInput, load_json, sci
 
 
 def load(root, rel):
@@ -115,15 +115,6 @@ def budget_gpu_errors(root):
     failed = [] if poly <= 4.1e-7 else [f"the polynomials depart from their formulas by {poly:.3g}, above 4.1e-7"]
     return [("README.md", f"exp2/log2 put pow {sci(top)} from cⁿ for n ∈ [1000, 10000]"),
             ("README.md", "(≤ 4.1·10⁻⁷ for the polynomial budget models)")], failed
-
-
-SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
-
-
-def sci(x):
-    """1.0·10⁻³ (two significant digits, the README's style)."""
-    mantissa, exponent = f"{x:.1e}".split("e")
-    return f"{mantissa}·10{str(int(exponent)).translate(SUPERSCRIPT)}"
 
 
 CLAIMS = [fragment_net_runs, per_pixel_op_counts, conformance_tolerance_use, budget_gpu_errors]

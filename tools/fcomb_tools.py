@@ -5,6 +5,7 @@ Import it from a tool in tools/ (the script's folder is on sys.path): `from fcom
 """
 import contextlib
 import json
+import math
 import os
 import tempfile
 
@@ -76,6 +77,20 @@ def update_block(doc_path, name, body, check):
     if new != doc:
         write_atomically(doc_path, new)
     return True
+
+
+SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def sci(x, digits=2):
+    """`digits` significant digits, as the docs write them: 0.042, 3.3·10⁻⁷."""
+    if x == 0:
+        return "0"
+    if 1e-2 <= abs(x) < 100:
+        decimals = max(0, digits - 1 - math.floor(math.log10(abs(x))))
+        return f"{x:.{decimals}f}"
+    mantissa, exponent = f"{x:.{digits - 1}e}".split("e")
+    return f"{mantissa}·10{str(int(exponent)).translate(SUPERSCRIPT)}"
 
 
 def median_iqr(stats, digits=2, separator=", "):

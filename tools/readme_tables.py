@@ -27,12 +27,11 @@ Usage:
 
 Exit codes: 0 ok, 1 a check failed, 2 bad usage or bad input (one line on stderr). Only the standard library.
 """
-import math
 import os
 import re
 import sys
 
-from fcomb_tools import BadInput, load_json, write_atomically
+from fcomb_tools import BadInput, load_json, sci, write_atomically
 
 # How far a fresh run may move a number before `compare` fails. Conformance: GPU rounding on one driver is
 # deterministic, but the grid's worst case may move with the driver's code generation; 10 % relative (and 1e-9
@@ -43,20 +42,8 @@ CONFORM_ABS_TOL = 1e-9
 RENDER_REL_TOL = 0.02
 RENDER_PSNR_TOL_DB = 0.2
 
-SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
-
-
-def sci(x, digits=2):
-    """2 significant digits, as the README writes them: 0.042, 3.3·10⁻⁷."""
-    if x == 0:
-        return "0"
-    if 1e-2 <= abs(x) < 100:
-        decimals = max(0, digits - 1 - math.floor(math.log10(abs(x))))
-        return f"{x:.{decimals}f}"
-    mantissa, exponent = f"{x:.{digits - 1}e}".split("e")
-    return f"{mantissa}·10{str(int(exponent)).translate(SUPERSCRIPT)}"
 
 
 def fixed(x, decimals=4):
